@@ -1,0 +1,68 @@
+// Certified predicates on the exact curve a PHQuintic<double> names (its start point and
+// preimage coefficients taken as exact dyadic rationals). Every `certified` flag is a theorem
+// about every t in [0, 1]: interval arithmetic decides where it can, exact rational arithmetic
+// (with exact real-root isolation at tangencies) where it cannot. Enclosures [lower, upper]
+// always contain the true extreme value.
+#pragma once
+
+#include "ph_quintic.h"
+#include "zone.h"
+
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace phplan {
+
+struct CurvatureCertificate {
+  bool certified = false;        // proven: max_t |kappa(t)| <= limit
+  double lower = 0, upper = 0;   // lower <= max_t |kappa(t)| <= upper
+  double limit = 0;
+  std::optional<double> witness_t;  // on failure: |kappa(witness_t)| > limit, proven
+  long nodes = 0;                // subdivision nodes visited (all phases)
+  bool exact_fallback = false;   // exact rational arithmetic was needed to decide
+};
+
+// Decides max |kappa| <= kappa_max and encloses max |kappa| to a width of at most
+// tolerance * max(1, max |kappa|).
+CurvatureCertificate certify_curvature(const PHQuintic<double>& curve, double kappa_max,
+                                       double tolerance = 1e-9);
+
+struct ClearanceCertificate {
+  bool certified = false;        // proven: dist(r(t), zone) >= required for all t, all zones
+  double lower = 0, upper = 0;   // lower <= min_{t, zone} dist(r(t), zone) <= upper
+  double required = 0;
+  int nearest_zone = -1;         // index of the zone attaining `upper` (-1: no zones)
+  std::optional<double> witness_t;  // on failure: dist(r(witness_t), zone) < required, proven
+  long nodes = 0;
+  bool exact_fallback = false;
+};
+
+// With no zones the clearance is +infinity and the certificate holds.
+ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span<const Zone> zones,
+                                       double required, double tolerance = 1e-9);
+
+struct SeparationCertificate {
+  bool certified = false;        // proven: |r_a(t_a(s)) - r_b(t_b(s))| >= required on [0, min L]
+  double lower = 0, upper = 0;   // enclosure of the minimum distance over s
+  double required = 0;
+  std::optional<double> witness_s;  // arc length (time at unit speed) of the closest approach
+  long nodes = 0;
+};
+
+// Two UAVs leaving together at the same constant speed: at arc length s they are at
+// r_a(t_a(s)) and r_b(t_b(s)).
+SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b,
+                                         double required, double tolerance = 1e-9);
+
+// The seed paper's safety test: do the offset curves r +- d N meet the boundary of a zone?
+// Decided exactly on the rational offsets. `crosses` false is the paper's "safe".
+struct OffsetCrossing {
+  bool crosses = false;
+  int zone = -1;                 // first zone whose boundary an offset meets
+  int side = 0;                  // +1: r + d N, -1: r - d N
+  std::optional<double> t;       // a parameter near which the offset meets the boundary
+};
+OffsetCrossing paper_offset_test(const PHQuintic<double>& curve, std::span<const Zone> zones, double d);
+
+}  // namespace phplan

@@ -1,0 +1,1 @@
+# kernel unit tests are registered here

@@ -1,0 +1,1 @@
+# oracle tests are registered here
