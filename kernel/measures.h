@@ -19,7 +19,8 @@ double bending_energy(const PHQuintic<double>& curve);
 // = (1/pi) times the change of arg w(t).
 double rotation_index(const PHQuintic<double>& curve);
 
-// max |kappa| estimated by dense sampling plus local refinement (not a certificate).
-double max_abs_curvature_estimate(const PHQuintic<double>& curve);
+// max |kappa| estimated by dense sampling plus local refinement (not a certificate); its
+// parameter goes to *argmax when given.
+double max_abs_curvature_estimate(const PHQuintic<double>& curve, double* argmax = nullptr);
 
 }  // namespace phplan

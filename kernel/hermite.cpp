@@ -1,0 +1,76 @@
+#include "hermite.h"
+
+#include "measures.h"
+
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <string>
+
+namespace phplan {
+namespace {
+
+using Cd = std::complex<double>;
+
+Cd to_std(const Complex<double>& z) { return {z.re, z.im}; }
+Complex<double> from_std(const Cd& z) { return {z.real(), z.imag()}; }
+
+void require_finite(const Complex<double>& z, const char* name) {
+  if (!std::isfinite(z.re) || !std::isfinite(z.im))
+    throw std::invalid_argument(std::string(name) + ": expected finite numbers");
+}
+
+}  // namespace
+
+HermiteData pose_hermite(const Pose& from, const Pose& to, double c0, double c5) {
+  if (!std::isfinite(c0) || c0 <= 0) throw std::invalid_argument("c0: expected a finite number > 0");
+  if (!std::isfinite(c5) || c5 <= 0) throw std::invalid_argument("c5: expected a finite number > 0");
+  if (!std::isfinite(from.heading)) throw std::invalid_argument("from heading: expected a finite number");
+  if (!std::isfinite(to.heading)) throw std::invalid_argument("to heading: expected a finite number");
+  return {{from.x, from.y}, {to.x, to.y},
+          {c0 * std::cos(from.heading), c0 * std::sin(from.heading)},
+          {c5 * std::cos(to.heading), c5 * std::sin(to.heading)}};
+}
+
+HermiteBranches hermite_branches(const HermiteData& data) {
+  require_finite(data.p0, "p0");
+  require_finite(data.p5, "p5");
+  require_finite(data.d0, "d0");
+  require_finite(data.d5, "d5");
+  if (norm2(data.d0) == 0) throw std::invalid_argument("d0: the end derivative must be non-zero");
+  if (norm2(data.d5) == 0) throw std::invalid_argument("d5: the end derivative must be non-zero");
+  if (data.p0 == data.p5 && data.d0 == data.d5)
+    throw std::invalid_argument("p5: equals p0 with equal end derivatives (no PH quintic interpolant)");
+
+  const Cd p0 = to_std(data.p0), p5 = to_std(data.p5), d0 = to_std(data.d0), d5 = to_std(data.d5);
+  const Cd w0 = std::sqrt(d0);
+  HermiteBranches out;
+  for (int k = 0; k < 4; ++k) {
+    const double s2 = (k & 2) ? -1.0 : 1.0, sr = (k & 1) ? -1.0 : 1.0;
+    const Cd w2 = s2 * std::sqrt(d5);
+    const Cd root = std::sqrt(120.0 * (p5 - p0) - 15.0 * (d0 + d5) + 10.0 * w0 * w2);
+    const Cd w1 = -0.75 * (w0 + w2) + sr * 0.25 * root;
+    out.curves[k] = PHQuintic<double>(data.p0, from_std(w0), from_std(w1), from_std(w2));
+    out.bending_energy[k] = bending_energy(out.curves[k]);
+    if (!std::isfinite(w1.real()) || !std::isfinite(w1.imag()))
+      throw std::invalid_argument("hermite: input magnitudes overflow binary64");
+  }
+  // Least energy; energies within kEnergyTieTolerance (relative) tie and the lowest index wins.
+  for (int k = 1; k < 4; ++k) {
+    const double best = out.bending_energy[out.chosen], e = out.bending_energy[k];
+    if (e < best && !(best - e <= kEnergyTieTolerance * std::abs(best))) out.chosen = k;
+  }
+  return out;
+}
+
+PHQuintic<double> hermite_least_energy(const HermiteData& data) {
+  const HermiteBranches b = hermite_branches(data);
+  return b.curves[b.chosen];
+}
+
+double end_point_error(const PHQuintic<double>& curve, const Complex<double>& target) {
+  const Complex<Rational> e = curve.convert<Rational>().end() - convert<Rational>(target);
+  return std::sqrt(Rational(norm2(e)).get_d());
+}
+
+}  // namespace phplan

@@ -1,0 +1,29 @@
+// The filtered-exact sign decision every certificate reduces to: is a polynomial f >= 0 on a
+// parameter interval? Bernstein coefficients in interval arithmetic decide most pieces (all
+// coefficients >= 0 proves a piece, a negative end value disproves it); pieces they cannot
+// decide are subdivided, and past a depth cap the exact rational polynomial is decided by
+// exact root isolation, which also settles tangency (a double root).
+#pragma once
+
+#include "bernstein.h"
+
+#include <functional>
+#include <optional>
+
+namespace phplan {
+
+struct NonnegativityResult {
+  bool holds = false;
+  std::optional<double> witness_t;  // when !holds: f(witness_t) < 0, proven
+  long nodes = 0;
+  bool exact_fallback = false;
+};
+
+// f_interval encloses the coefficients of f on [a, b] (reparametrised to [0, 1]);
+// exact_on(a, b) returns f's exact coefficients on [a, b] and is called only when needed.
+// a and b are binary64 (dyadic) parameters.
+NonnegativityResult prove_nonnegative(const Bernstein<Interval>& f_interval,
+                                      const std::function<Bernstein<Rational>(double, double)>& exact_on,
+                                      double a = 0, double b = 1, int max_depth = 30);
+
+}  // namespace phplan

@@ -1,0 +1,368 @@
+#include "report.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+
+namespace phplan {
+
+namespace {
+
+using json = nlohmann::json;
+using ojson = nlohmann::ordered_json;
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+template <class J>
+J number(double x) {
+  if (std::isfinite(x)) return J(x);
+  if (std::isnan(x)) return J("NaN");
+  return J(x > 0 ? "Infinity" : "-Infinity");
+}
+template <class J>
+J point(const Complex<double>& z) {
+  return J::array({number<J>(z.re), number<J>(z.im)});
+}
+
+template <class J>
+J curvature_json(const CurvatureCertificate& c) {
+  J j = J::object();
+  j["lower"] = number<J>(c.lower);
+  j["upper"] = number<J>(c.upper);
+  j["limit"] = number<J>(c.limit);
+  j["certified"] = c.certified;
+  if (c.witness_t) j["witness_t"] = number<J>(*c.witness_t);
+  j["nodes"] = c.nodes;
+  j["exact_fallback"] = c.exact_fallback;
+  return j;
+}
+
+template <class J>
+J clearance_json(const ClearanceCertificate& c, const std::optional<std::string>& nearest) {
+  J j = J::object();
+  j["lower"] = number<J>(c.lower);
+  j["upper"] = number<J>(c.upper);
+  j["required"] = number<J>(c.required);
+  if (nearest) j["nearest_zone"] = *nearest;
+  j["certified"] = c.certified;
+  if (c.witness_t) j["witness_t"] = number<J>(*c.witness_t);
+  j["nodes"] = c.nodes;
+  j["exact_fallback"] = c.exact_fallback;
+  return j;
+}
+
+template <class J>
+J separation_json(const SeparationCertificate& c, const std::optional<std::pair<std::string, std::string>>& pair) {
+  J j = J::object();
+  j["lower"] = number<J>(c.lower);
+  j["upper"] = number<J>(c.upper);
+  j["required"] = number<J>(c.required);
+  if (pair) j["pair"] = J::array({pair->first, pair->second});
+  j["certified"] = c.certified;
+  if (c.witness_s) j["witness_s"] = number<J>(*c.witness_s);
+  j["nodes"] = c.nodes;
+  return j;
+}
+
+template <class J>
+J uav_json(const UavReport& u) {
+  J j = J::object();
+  j["id"] = u.id;
+  if (u.c0) j["c0"] = number<J>(*u.c0);
+  if (u.c5) j["c5"] = number<J>(*u.c5);
+  j["start"] = point<J>(u.curve.start());
+  const auto& w = u.curve.preimage();
+  J pre = J::object();
+  pre["w0"] = point<J>(w[0]);
+  pre["w1"] = point<J>(w[1]);
+  pre["w2"] = point<J>(w[2]);
+  j["preimage"] = std::move(pre);
+  J bez = J::array();
+  for (const auto& p : u.curve.control_points()) bez.push_back(point<J>(p));
+  j["bezier"] = std::move(bez);
+  j["length"] = number<J>(u.curve.arc_length());
+  if (u.end_error) j["end_error"] = number<J>(*u.end_error);
+  if (u.curvature) j["curvature"] = curvature_json<J>(*u.curvature);
+  if (u.clearance) j["clearance"] = clearance_json<J>(*u.clearance, u.nearest_zone_id);
+  return j;
+}
+
+template <class J>
+J report_json(const PlanReport& r) {
+  J j = J::object();
+  j["scenario"] = r.scenario;
+  j["status"] = r.status;
+  if (r.reason) j["reason"] = *r.reason;
+  if (r.common_length) j["common_length"] = number<J>(*r.common_length);
+  J uavs = J::array();
+  for (const auto& u : r.uavs) uavs.push_back(uav_json<J>(u));
+  j["uavs"] = std::move(uavs);
+  if (r.separation) j["separation"] = separation_json<J>(*r.separation, r.separation_pair);
+  J stages = J::array();
+  for (const auto& s : r.stages) {
+    J st = J::object();
+    st["name"] = s.name;
+    J su = J::array();
+    for (const auto& u : s.uavs) su.push_back(uav_json<J>(u));
+    st["uavs"] = std::move(su);
+    stages.push_back(std::move(st));
+  }
+  j["stages"] = std::move(stages);
+  return j;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+using namespace jsonio;
+
+// A number, or one of the strings "Infinity", "-Infinity", "NaN".
+double real(const json& j, const std::string& path) {
+  if (j.is_number()) return j.get<double>();
+  if (j.is_string()) {
+    const std::string& s = j.get_ref<const std::string&>();
+    if (s == "Infinity") return std::numeric_limits<double>::infinity();
+    if (s == "-Infinity") return -std::numeric_limits<double>::infinity();
+    if (s == "NaN") return std::numeric_limits<double>::quiet_NaN();
+  }
+  fail(path, "expected a number (or \"Infinity\", \"-Infinity\", \"NaN\")");
+}
+
+void keys(const json& j, const std::string& path, bool strict, std::initializer_list<std::string_view> allowed) {
+  if (strict) only_keys(j, path, allowed);
+}
+
+CurvatureCertificate parse_curvature(const json& j, const std::string& p, bool strict) {
+  object(j, p);
+  keys(j, p, strict, {"lower", "upper", "limit", "certified", "witness_t", "nodes", "exact_fallback"});
+  CurvatureCertificate c;
+  c.lower = real(required(j, p, "lower"), member(p, "lower"));
+  c.upper = real(required(j, p, "upper"), member(p, "upper"));
+  c.limit = real(required(j, p, "limit"), member(p, "limit"));
+  c.certified = boolean(required(j, p, "certified"), member(p, "certified"));
+  if (const json* v = optional(j, "witness_t")) c.witness_t = real(*v, member(p, "witness_t"));
+  if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
+  if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
+  return c;
+}
+
+ClearanceCertificate parse_clearance(const json& j, const std::string& p, bool strict,
+                                     std::optional<std::string>& nearest) {
+  object(j, p);
+  keys(j, p, strict,
+       {"lower", "upper", "required", "nearest_zone", "certified", "witness_t", "nodes", "exact_fallback"});
+  ClearanceCertificate c;
+  c.lower = real(required(j, p, "lower"), member(p, "lower"));
+  c.upper = real(required(j, p, "upper"), member(p, "upper"));
+  c.required = real(required(j, p, "required"), member(p, "required"));
+  c.certified = boolean(required(j, p, "certified"), member(p, "certified"));
+  if (const json* v = optional(j, "nearest_zone"); v && !v->is_null())
+    nearest = string(*v, member(p, "nearest_zone"));
+  if (const json* v = optional(j, "witness_t")) c.witness_t = real(*v, member(p, "witness_t"));
+  if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
+  if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
+  return c;  // nearest_zone (an index into the scenario's zones) is not in the report: -1
+}
+
+SeparationCertificate parse_separation(const json& j, const std::string& p,
+                                       std::optional<std::pair<std::string, std::string>>& pair_out) {
+  object(j, p);
+  only_keys(j, p, {"lower", "upper", "required", "pair", "certified", "witness_s", "nodes"});
+  SeparationCertificate c;
+  c.lower = real(required(j, p, "lower"), member(p, "lower"));
+  c.upper = real(required(j, p, "upper"), member(p, "upper"));
+  c.required = real(required(j, p, "required"), member(p, "required"));
+  c.certified = boolean(required(j, p, "certified"), member(p, "certified"));
+  if (const json* v = optional(j, "pair")) {
+    const std::string pp = member(p, "pair");
+    if (!v->is_array() || v->size() != 2 || !(*v)[0].is_string() || !(*v)[1].is_string())
+      fail(pp, "expected [id, id]");
+    pair_out = std::make_pair((*v)[0].get<std::string>(), (*v)[1].get<std::string>());
+  }
+  if (const json* v = optional(j, "witness_s")) c.witness_s = real(*v, member(p, "witness_s"));
+  if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
+  return c;
+}
+
+UavReport parse_uav(const json& j, const std::string& p, bool strict) {
+  object(j, p);
+  keys(j, p, strict,
+       {"id", "c0", "c5", "start", "preimage", "bezier", "length", "end_error", "curvature", "clearance"});
+  UavReport u;
+  u.id = string(required(j, p, "id"), member(p, "id"));
+  if (const json* v = optional(j, "c0")) u.c0 = finite_number(*v, member(p, "c0"));
+  if (const json* v = optional(j, "c5")) u.c5 = finite_number(*v, member(p, "c5"));
+  const Complex<double> start = pair(required(j, p, "start"), member(p, "start"));
+  const std::string pp = member(p, "preimage");
+  const json& pre = object(required(j, p, "preimage"), pp);
+  keys(pre, pp, strict, {"w0", "w1", "w2"});
+  const char* shape = "[re, im]";
+  const Complex<double> w0 = pair(required(pre, pp, "w0"), member(pp, "w0"), shape);
+  const Complex<double> w1 = pair(required(pre, pp, "w1"), member(pp, "w1"), shape);
+  const Complex<double> w2 = pair(required(pre, pp, "w2"), member(pp, "w2"), shape);
+  u.curve = PHQuintic<double>(start, w0, w1, w2);
+  if (const json* v = optional(j, "bezier")) {  // derived from the preimage; shape checked only
+    const std::string bp = member(p, "bezier");
+    if (!v->is_array() || v->size() != 6) fail(bp, "expected 6 control points [x, y]");
+    for (std::size_t i = 0; i < 6; ++i) pair((*v)[i], element(bp, i));
+  }
+  if (const json* v = optional(j, "length")) real(*v, member(p, "length"));  // derived; checked only
+  if (const json* v = optional(j, "end_error")) u.end_error = real(*v, member(p, "end_error"));
+  if (const json* v = optional(j, "curvature")) u.curvature = parse_curvature(*v, member(p, "curvature"), strict);
+  if (const json* v = optional(j, "clearance"))
+    u.clearance = parse_clearance(*v, member(p, "clearance"), strict, u.nearest_zone_id);
+  return u;
+}
+
+std::vector<UavReport> parse_uavs(const json& j, const std::string& p) {
+  array(j, p);
+  std::vector<UavReport> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(parse_uav(j[i], element(p, i), true));
+  return out;
+}
+
+// Stages are read leniently: unknown keys are ignored and `uavs` entries that are not objects
+// (e.g. the spec's placeholder string) are skipped; object entries must still be well-typed.
+StageReport parse_stage(const json& j, const std::string& p) {
+  object(j, p);
+  StageReport s;
+  if (const json* v = optional(j, "name")) s.name = string(*v, member(p, "name"));
+  if (const json* v = optional(j, "uavs")) {
+    const std::string up = member(p, "uavs");
+    array(*v, up);
+    for (std::size_t i = 0; i < v->size(); ++i)
+      if ((*v)[i].is_object()) s.uavs.push_back(parse_uav((*v)[i], element(up, i), false));
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Atomic output
+
+std::string errno_text(int e) { return std::strerror(e); }
+
+}  // namespace
+
+nlohmann::json to_json(const PlanReport& report) { return report_json<json>(report); }
+nlohmann::ordered_json to_ordered_json(const PlanReport& report) { return report_json<ojson>(report); }
+nlohmann::ordered_json to_ordered_json(const UavReport& uav) { return uav_json<ojson>(uav); }
+
+PlanReport parse_report(const nlohmann::json& doc) {
+  const std::string root;
+  object(doc, root);
+  only_keys(doc, root, {"scenario", "status", "reason", "common_length", "uavs", "separation", "stages"});
+  PlanReport r;
+  if (const json* v = optional(doc, "scenario")) r.scenario = string(*v, "scenario");
+  if (const json* v = optional(doc, "status")) {
+    r.status = string(*v, "status");
+    if (r.status != "solved" && r.status != "infeasible")
+      fail("status", "expected \"solved\" or \"infeasible\" (got " + json(r.status).dump() + ")");
+  }
+  if (const json* v = optional(doc, "reason")) r.reason = string(*v, "reason");
+  if (const json* v = optional(doc, "common_length")) r.common_length = real(*v, "common_length");
+  r.uavs = parse_uavs(required(doc, root, "uavs"), "uavs");
+  if (const json* v = optional(doc, "separation")) r.separation = parse_separation(*v, "separation", r.separation_pair);
+  if (const json* v = optional(doc, "stages")) {
+    array(*v, "stages");
+    for (std::size_t i = 0; i < v->size(); ++i) r.stages.push_back(parse_stage((*v)[i], element("stages", i)));
+  }
+  return r;
+}
+
+PlanReport load_report(const std::string& path) {
+  const json doc = read_json_file(path);
+  try {
+    return parse_report(doc);
+  } catch (const InputError& e) {
+    throw InputError(e.json_path(), e.detail(), path);
+  }
+}
+
+void write_text_file_atomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (target.filename().empty()) throw OutputError(path + ": not a file name");
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+
+  // A fresh name next to the target; O_EXCL so an existing file is never reused.
+  static std::atomic<unsigned long> counter{0};
+  int fd = -1;
+  fs::path tmp;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    const auto stamp = static_cast<unsigned long>(std::chrono::steady_clock::now().time_since_epoch().count());
+    tmp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                 std::to_string(counter++) + "." + std::to_string(stamp % 1000000));
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);  // umask applies
+    if (fd < 0 && errno != EEXIST) break;
+  }
+  if (fd < 0) throw OutputError(path + ": cannot create a temporary file in " + dir.string() + ": " + errno_text(errno));
+
+  auto abandon = [&](const std::string& what, int err) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw OutputError(path + ": " + what + ": " + errno_text(err));
+  };
+  const char* data = text.data();
+  std::size_t left = text.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      abandon("write failed", errno);
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) abandon("fsync failed", errno);
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw OutputError(path + ": close failed: " + errno_text(err));
+  }
+  if (::rename(tmp.c_str(), target.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw OutputError(path + ": cannot rename the temporary file into place: " + errno_text(err));
+  }
+  // Make the rename durable (best effort).
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+void write_json_file_atomically(const std::string& path, const nlohmann::json& j) {
+  std::string text;
+  try {
+    text = j.dump(2) + "\n";  // serialise first: a dump failure (invalid UTF-8) creates no file
+  } catch (const nlohmann::json::exception& e) {
+    throw OutputError(path + ": cannot serialise JSON: " + e.what());
+  }
+  write_text_file_atomically(path, text);
+}
+
+void write_json_file_atomically(const std::string& path, const nlohmann::ordered_json& j) {
+  std::string text;
+  try {
+    text = j.dump(2) + "\n";
+  } catch (const nlohmann::ordered_json::exception& e) {
+    throw OutputError(path + ": cannot serialise JSON: " + e.what());
+  }
+  write_text_file_atomically(path, text);
+}
+
+void write_report(const std::string& path, const PlanReport& report) {
+  write_json_file_atomically(path, to_ordered_json(report));
+}
+
+}  // namespace phplan

@@ -1,0 +1,87 @@
+// Plan reports (docs: /work/shared/spec/report.md): the JSON written by `phplan plan` and read
+// back by phplan and by independent checkers.
+//
+// Numbers. Every double is written in the shortest form that round-trips to the same binary64
+// (nlohmann::json's dump), so a reader rebuilds exactly the curve the report names. A value that
+// is not finite cannot be a JSON number; it is written as one of the strings "Infinity",
+// "-Infinity", "NaN" (the spellings Python's float() and JavaScript's Number() accept). The one
+// that occurs in practice: with no zones the clearance is +infinity, so clearance.lower and
+// clearance.upper are "Infinity" (and nearest_zone is omitted). Reading accepts these strings
+// wherever a bound, length or error is expected; the geometry (start, preimage, bezier, c0, c5)
+// must be finite numbers.
+//
+// Compatible extensions to the spec's shape: curvature and clearance carry `nodes`,
+// `exact_fallback` and (on failure) `witness_t`; separation carries `nodes` and `witness_s`
+// (when known). Absent optionals are omitted, never written as null.
+#pragma once
+
+#include "certificates.h"
+#include "ph_quintic.h"
+#include "scenario.h"  // InputError
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace phplan {
+
+struct UavReport {
+  std::string id;
+  std::optional<double> c0, c5;   // the parametric end speeds the curve was built with
+  PHQuintic<double> curve;        // start + preimage: the exact definition of the path
+  std::optional<CurvatureCertificate> curvature;
+  std::optional<ClearanceCertificate> clearance;
+  std::optional<std::string> nearest_zone_id;  // written as clearance.nearest_zone
+  std::optional<double> end_error;             // |p5 - goal|, computed
+};
+
+struct StageReport {
+  std::string name;  // "initial", "curvature", "safety", "equal_length", ...
+  std::vector<UavReport> uavs;
+};
+
+struct PlanReport {
+  std::string scenario;
+  std::string status;                 // "solved" or "infeasible"
+  std::optional<std::string> reason;  // with "infeasible": the UAV and the constraint not met
+  std::optional<double> common_length;
+  std::vector<UavReport> uavs;
+  std::optional<SeparationCertificate> separation;
+  std::optional<std::pair<std::string, std::string>> separation_pair;
+  std::vector<StageReport> stages;
+};
+
+// Output failed (the destination is left as it was). Input problems are InputError.
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The report in the spec's shape. to_json's keys come out sorted (nlohmann::json is a map);
+// to_ordered_json keeps the spec's order and is what write_report writes.
+nlohmann::json to_json(const PlanReport& report);
+nlohmann::ordered_json to_ordered_json(const PlanReport& report);
+// One per-UAV object (as found in `uavs` and in each stage's `uavs`).
+nlohmann::ordered_json to_ordered_json(const UavReport& uav);
+
+// Reads a report, including one phplan did not write: a UAV needs only `id`, `start` and
+// `preimage`; everything else is optional. Unknown keys are errors, except inside `stages`
+// items, which are read leniently (unknown keys ignored, non-object `uavs` entries skipped).
+// Wrong types are InputError naming the JSON path, e.g. "uavs[0].preimage.w1: expected [re, im]".
+PlanReport parse_report(const nlohmann::json& doc);
+PlanReport load_report(const std::string& path);
+
+// Writes `json` (2-space indent, trailing newline) to a temporary file in the same directory,
+// flushes it to disk and renames it over `path`: `path` is either untouched or complete, and no
+// temporary file is left behind. Throws OutputError.
+void write_json_file_atomically(const std::string& path, const nlohmann::json& json);
+void write_json_file_atomically(const std::string& path, const nlohmann::ordered_json& json);
+void write_text_file_atomically(const std::string& path, const std::string& text);
+// write_json_file_atomically(path, to_ordered_json(report)).
+void write_report(const std::string& path, const PlanReport& report);
+
+}  // namespace phplan

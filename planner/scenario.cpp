@@ -1,0 +1,441 @@
+// Scenario parsing and validation. CGAL is used here only for the exact polygon predicates
+// (simplicity, collinearity, segment intersection); it stays confined to this translation unit.
+#include "scenario.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <unordered_set>
+
+namespace phplan {
+
+// ---------------------------------------------------------------------------------------------
+// InputError
+
+namespace {
+std::string compose(const std::string& path, const std::string& detail, const std::string& file) {
+  if (!path.empty()) return path + ": " + detail;
+  if (!file.empty()) return file + ": " + detail;
+  return detail;
+}
+}  // namespace
+
+InputError::InputError(std::string json_path, std::string detail, std::string file)
+    : std::runtime_error(compose(json_path, detail, file)),
+      path_(std::move(json_path)),
+      detail_(std::move(detail)),
+      file_(std::move(file)) {}
+
+std::string InputError::with_file() const {
+  if (file_.empty() || path_.empty()) return what();
+  return file_ + ": " + what();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Strict JSON helpers
+
+namespace jsonio {
+
+namespace {
+bool is_identifier(std::string_view k) {
+  if (k.empty()) return false;
+  for (char c : k)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+  return true;
+}
+const char* type_name(const json& j) {
+  switch (j.type()) {
+    case json::value_t::null: return "null";
+    case json::value_t::object: return "an object";
+    case json::value_t::array: return "an array";
+    case json::value_t::string: return "a string";
+    case json::value_t::boolean: return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+    case json::value_t::number_float: return "a number";
+    default: return "an unsupported value";
+  }
+}
+std::string got(const json& j) { return std::string(" (got ") + type_name(j) + ")"; }
+}  // namespace
+
+std::string member(const std::string& parent, std::string_view key) {
+  if (is_identifier(key)) return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+  return parent + "[" + json(std::string(key)).dump() + "]";
+}
+std::string element(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+std::string display(const std::string& path) { return path.empty() ? "(root)" : path; }
+
+void fail(const std::string& path, const std::string& detail) { throw InputError(display(path), detail); }
+
+const json& object(const json& j, const std::string& path) {
+  if (!j.is_object()) fail(path, "expected an object" + got(j));
+  return j;
+}
+const json& array(const json& j, const std::string& path) {
+  if (!j.is_array()) fail(path, "expected an array" + got(j));
+  return j;
+}
+void only_keys(const json& j, const std::string& path, std::initializer_list<std::string_view> allowed) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool ok = false;
+    for (std::string_view a : allowed) ok = ok || it.key() == a;
+    if (!ok) fail(member(path, it.key()), "unknown key");
+  }
+}
+const json* optional(const json& j, std::string_view key) {
+  auto it = j.find(std::string(key));
+  return it == j.end() ? nullptr : &*it;
+}
+const json& required(const json& j, const std::string& path, std::string_view key) {
+  const json* v = optional(j, key);
+  if (!v) fail(member(path, key), "missing required key");
+  return *v;
+}
+double finite_number(const json& j, const std::string& path) {
+  if (!j.is_number()) fail(path, "expected a finite number" + got(j));
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) fail(path, "expected a finite number");
+  return v;
+}
+std::string string(const json& j, const std::string& path) {
+  if (!j.is_string()) fail(path, "expected a string" + got(j));
+  return j.get<std::string>();
+}
+bool boolean(const json& j, const std::string& path) {
+  if (!j.is_boolean()) fail(path, "expected true or false" + got(j));
+  return j.get<bool>();
+}
+long integer(const json& j, const std::string& path) {
+  if (j.is_number_integer() && j.get<long long>() >= std::numeric_limits<long>::min() &&
+      j.get<long long>() <= std::numeric_limits<long>::max() &&
+      (!j.is_number_unsigned() || j.get<unsigned long long>() <= static_cast<unsigned long long>(std::numeric_limits<long>::max())))
+    return static_cast<long>(j.get<long long>());
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9.0e15) return static_cast<long>(v);
+  }
+  fail(path, "expected an integer" + (j.is_number() ? std::string() : got(j)));
+}
+Complex<double> pair(const json& j, const std::string& path, const char* what) {
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
+    fail(path, std::string("expected ") + what);
+  return {finite_number(j[0], element(path, 0)), finite_number(j[1], element(path, 1))};
+}
+
+}  // namespace jsonio
+
+// ---------------------------------------------------------------------------------------------
+// Reading JSON text and files
+
+namespace {
+
+using json = nlohmann::json;
+
+// Tracks the JSON path during parsing so duplicate keys and out-of-range numbers can be named.
+class PathTracker {
+ public:
+  bool operator()(int /*depth*/, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+        start_element();
+        frames_.push_back(Frame{false, -1, {}, {}});
+        break;
+      case json::parse_event_t::array_start:
+        start_element();
+        frames_.push_back(Frame{true, -1, {}, {}});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        if (!frames_.empty()) frames_.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        Frame& f = frames_.back();
+        f.key = parsed.get<std::string>();
+        if (!f.keys.insert(f.key).second) jsonio::fail(path(false), "duplicate key");
+        break;
+      }
+      case json::parse_event_t::value:
+        start_element();
+        break;
+    }
+    return true;
+  }
+  // The path of the value being parsed (`pending`: the next, not yet reported array element).
+  std::string path(bool pending) const {
+    std::string p;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const Frame& f = frames_[i];
+      if (f.is_array) {
+        const long idx = f.index + ((pending && i + 1 == frames_.size()) ? 1 : 0);
+        p = jsonio::element(p, static_cast<std::size_t>(std::max(idx, 0L)));
+      } else {
+        if (f.keys.empty()) break;
+        p = jsonio::member(p, f.key);
+      }
+    }
+    return p;
+  }
+
+ private:
+  struct Frame {
+    bool is_array;
+    long index;
+    std::string key;
+    std::set<std::string> keys;
+  };
+  void start_element() {
+    if (!frames_.empty() && frames_.back().is_array) ++frames_.back().index;
+  }
+  std::vector<Frame> frames_;
+};
+
+std::string strip_exception_prefix(const char* what) {
+  std::string s = what;
+  // "[json.exception.parse_error.101] parse error at line 3, column 4: ..." -> "parse error ..."
+  if (!s.empty() && s[0] == '[') {
+    const auto close = s.find("] ");
+    if (close != std::string::npos) s = s.substr(close + 2);
+  }
+  return s;
+}
+
+}  // namespace
+
+json parse_json_text(std::string_view text, const std::string& source) {
+  auto tracker = std::make_shared<PathTracker>();
+  json::parser_callback_t cb = [tracker](int depth, json::parse_event_t event, json& parsed) {
+    return (*tracker)(depth, event, parsed);
+  };
+  try {
+    return json::parse(text.begin(), text.end(), cb, /*allow_exceptions=*/true, /*ignore_comments=*/false);
+  } catch (const InputError& e) {
+    throw InputError(e.json_path(), e.detail(), source);
+  } catch (const json::parse_error& e) {
+    throw InputError({}, "invalid JSON: " + strip_exception_prefix(e.what()) + " (byte " +
+                             std::to_string(e.byte) + ")", source);
+  } catch (const json::exception& e) {
+    // e.g. out_of_range.406 "number overflow parsing '1e400'", which carries no position.
+    throw InputError(jsonio::display(tracker->path(true)),
+                     "invalid JSON: " + strip_exception_prefix(e.what()), source);
+  }
+}
+
+json read_json_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError({}, "cannot read: is a directory", path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({}, std::string("cannot open: ") + std::strerror(errno), path);
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError({}, "read error", path);
+  return parse_json_text(buf.str(), path);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scenario
+
+namespace {
+
+using namespace jsonio;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_2;
+using Segment = K::Segment_2;
+
+bool valid_name(const std::string& s) {
+  if (s.empty()) return false;
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')) return false;
+  return true;
+}
+
+std::string num(double v) { return json(v).dump(); }
+
+double radians_from_degrees(double deg) {
+  double r = std::fmod(deg, 360.0);  // exact
+  if (r > 180.0) r -= 360.0;         // exact (Sterbenz)
+  else if (r <= -180.0) r += 360.0;
+  return r / 180.0 * std::numbers::pi;  // exact for 0, +-90, 180, +-45, ...
+}
+
+Pose parse_pose(const json& j, const std::string& path, double& heading_deg) {
+  object(j, path);
+  only_keys(j, path, {"x", "y", "heading_deg"});
+  Pose p;
+  p.x = finite_number(required(j, path, "x"), member(path, "x"));
+  p.y = finite_number(required(j, path, "y"), member(path, "y"));
+  heading_deg = finite_number(required(j, path, "heading_deg"), member(path, "heading_deg"));
+  p.heading = radians_from_degrees(heading_deg);
+  return p;
+}
+
+double positive(const json& j, const std::string& path) {
+  const double v = finite_number(j, path);
+  if (!(v > 0)) fail(path, "must be > 0 (got " + num(v) + ")");
+  return v;
+}
+double non_negative(const json& j, const std::string& path) {
+  const double v = finite_number(j, path);
+  if (!(v >= 0)) fail(path, "must be >= 0 (got " + num(v) + ")");
+  return v;
+}
+
+std::string id_of(const json& j, const std::string& path) {
+  const std::string id = string(required(j, path, "id"), member(path, "id"));
+  if (id.empty()) fail(member(path, "id"), "must not be empty");
+  return id;
+}
+
+// Adjacent edges (p, q), (q, r) overlap beyond their common vertex q.
+bool folds_back(const Point& p, const Point& q, const Point& r) {
+  return CGAL::collinear(p, q, r) && !CGAL::collinear_are_strictly_ordered_along_line(p, q, r);
+}
+
+PolygonZone parse_polygon(const json& j, const std::string& path) {
+  array(j, path);
+  if (j.size() < 3) fail(path, "a polygon needs at least 3 vertices (got " + std::to_string(j.size()) + ")");
+  PolygonZone zone;
+  std::vector<Point> pts;
+  for (std::size_t i = 0; i < j.size(); ++i) {
+    zone.vertices.push_back(pair(j[i], element(path, i)));
+    pts.emplace_back(zone.vertices.back().re, zone.vertices.back().im);
+  }
+  const std::size_t n = pts.size();
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b)
+      if (pts[a] == pts[b]) {
+        std::string msg = "not a simple polygon (vertices " + std::to_string(a) + " and " +
+                          std::to_string(b) + " coincide";
+        if (a == 0 && b == n - 1) msg += "; do not repeat the closing vertex";
+        fail(path, msg + ")");
+      }
+  bool all_collinear = true;
+  for (std::size_t k = 2; k < n && all_collinear; ++k) all_collinear = CGAL::collinear(pts[0], pts[1], pts[k]);
+  if (all_collinear) fail(path, "not a simple polygon (zero area: all vertices are collinear)");
+
+  const CGAL::Polygon_2<K> poly(pts.begin(), pts.end());
+  if (poly.is_simple()) return zone;
+  // Name a pair of offending edges; edge k joins vertices k and k+1 (mod n).
+  auto edge = [&](std::size_t k) { return Segment(pts[k], pts[(k + 1) % n]); };
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = a + 1; b < n; ++b) {
+      const std::string which = "edges " + std::to_string(a) + " and " + std::to_string(b);
+      if (b == a + 1 || (a == 0 && b == n - 1)) {
+        const std::size_t first = (b == a + 1) ? a : b;  // edges first, first+1 share a vertex
+        if (folds_back(pts[first], pts[(first + 1) % n], pts[(first + 2) % n]))
+          fail(path, "not a simple polygon (" + which + " overlap)");
+        continue;
+      }
+      const Segment s = edge(a), t = edge(b);
+      if (!CGAL::do_intersect(s, t)) continue;
+      const auto o1 = CGAL::orientation(s.source(), s.target(), t.source());
+      const auto o2 = CGAL::orientation(s.source(), s.target(), t.target());
+      const auto o3 = CGAL::orientation(t.source(), t.target(), s.source());
+      const auto o4 = CGAL::orientation(t.source(), t.target(), s.target());
+      const bool proper = o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o3 != CGAL::COLLINEAR &&
+                          o4 != CGAL::COLLINEAR && o1 != o2 && o3 != o4;
+      fail(path, "not a simple polygon (" + which + (proper ? " cross)" : " touch)"));
+    }
+  fail(path, "not a simple polygon");
+}
+
+DiscZone parse_circle(const json& j, const std::string& path) {
+  object(j, path);
+  only_keys(j, path, {"center", "radius"});
+  DiscZone d;
+  d.center = pair(required(j, path, "center"), member(path, "center"));
+  d.radius = positive(required(j, path, "radius"), member(path, "radius"));
+  return d;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const nlohmann::json& doc) {
+  const std::string root;
+  object(doc, root);
+  only_keys(doc, root, {"name", "defaults", "uavs", "zones", "separation"});
+  Scenario sc;
+
+  sc.name = string(required(doc, root, "name"), "name");
+  if (!valid_name(sc.name)) fail("name", "must match [A-Za-z0-9._-]+ (got " + json(sc.name).dump() + ")");
+
+  std::optional<double> default_rho, default_ds;
+  if (const json* d = optional(doc, "defaults")) {
+    object(*d, "defaults");
+    only_keys(*d, "defaults", {"min_turn_radius", "safety_margin"});
+    if (const json* v = optional(*d, "min_turn_radius")) default_rho = positive(*v, "defaults.min_turn_radius");
+    if (const json* v = optional(*d, "safety_margin")) default_ds = non_negative(*v, "defaults.safety_margin");
+  }
+
+  const json& uavs = array(required(doc, root, "uavs"), "uavs");
+  if (uavs.empty()) fail("uavs", "needs at least one UAV");
+  std::unordered_set<std::string> uav_ids;
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    const std::string p = element("uavs", i);
+    const json& u = object(uavs[i], p);
+    only_keys(u, p, {"id", "start", "goal", "min_turn_radius", "safety_margin"});
+    UavSpec spec;
+    spec.id = id_of(u, p);
+    if (!uav_ids.insert(spec.id).second) fail(member(p, "id"), "duplicate id " + json(spec.id).dump());
+    spec.start = parse_pose(required(u, p, "start"), member(p, "start"), spec.start_heading_deg);
+    spec.goal = parse_pose(required(u, p, "goal"), member(p, "goal"), spec.goal_heading_deg);
+    if (const json* v = optional(u, "min_turn_radius")) spec.min_turn_radius = positive(*v, member(p, "min_turn_radius"));
+    else if (default_rho) spec.min_turn_radius = *default_rho;
+    else fail(member(p, "min_turn_radius"), "missing (and no defaults.min_turn_radius)");
+    if (const json* v = optional(u, "safety_margin")) spec.safety_margin = non_negative(*v, member(p, "safety_margin"));
+    else if (default_ds) spec.safety_margin = *default_ds;
+    else fail(member(p, "safety_margin"), "missing (and no defaults.safety_margin)");
+    if (spec.safety_margin <= spec.min_turn_radius)
+      sc.warnings.push_back(p + " (" + json(spec.id).dump() + "): safety_margin " + num(spec.safety_margin) +
+                            " <= min_turn_radius " + num(spec.min_turn_radius) +
+                            "; the seed paper asks d_s > rho (its eq. 18)");
+    sc.uavs.push_back(std::move(spec));
+  }
+
+  if (const json* zs = optional(doc, "zones")) {
+    array(*zs, "zones");
+    std::unordered_set<std::string> zone_ids;
+    for (std::size_t j = 0; j < zs->size(); ++j) {
+      const std::string p = element("zones", j);
+      const json& z = object((*zs)[j], p);
+      only_keys(z, p, {"id", "polygon", "circle"});
+      const std::string id = id_of(z, p);
+      if (!zone_ids.insert(id).second) fail(member(p, "id"), "duplicate id " + json(id).dump());
+      const json* poly = optional(z, "polygon");
+      const json* circ = optional(z, "circle");
+      if (poly && circ) fail(p, "a zone has exactly one of \"polygon\" and \"circle\" (got both)");
+      if (!poly && !circ) fail(p, "a zone has exactly one of \"polygon\" and \"circle\" (got neither)");
+      if (poly) sc.zones.emplace_back(parse_polygon(*poly, member(p, "polygon")));
+      else sc.zones.emplace_back(parse_circle(*circ, member(p, "circle")));
+      sc.zone_ids.push_back(id);
+    }
+  }
+
+  if (const json* s = optional(doc, "separation")) sc.separation = non_negative(*s, "separation");
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path) {
+  const json doc = read_json_file(path);
+  try {
+    return parse_scenario(doc);
+  } catch (const InputError& e) {
+    throw InputError(e.json_path(), e.detail(), path);
+  }
+}
+
+}  // namespace phplan

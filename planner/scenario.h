@@ -1,0 +1,94 @@
+// Scenario input (docs: /work/shared/spec/scenario.md): parsing and validation of the JSON
+// scenario file, with every error naming the JSON path of the offending value.
+#pragma once
+
+#include "hermite.h"
+#include "zone.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <initializer_list>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phplan {
+
+// Bad input (scenario or report). what() is "<json path>: <detail>", e.g.
+// "uavs[1].goal.heading_deg: expected a finite number". Errors about the file as a whole
+// (cannot be read, JSON syntax) have an empty json_path and what() = "<file>: <detail>" with the
+// parse position in the detail. file() names the file when the error came from load_*().
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string json_path, std::string detail, std::string file = {});
+
+  const std::string& json_path() const { return path_; }
+  const std::string& detail() const { return detail_; }
+  const std::string& file() const { return file_; }
+  // "<file>: <what()>" when the file is known and not already in what(), else what().
+  std::string with_file() const;
+
+ private:
+  std::string path_, detail_, file_;
+};
+
+struct UavSpec {
+  std::string id;
+  Pose start, goal;                  // headings in radians, reduced to (-pi, pi]
+  double start_heading_deg = 0;      // the headings exactly as given in the file
+  double goal_heading_deg = 0;
+  double min_turn_radius = 0;        // rho > 0; kappa_max = 1 / rho
+  double safety_margin = 0;          // d_s >= 0
+};
+
+struct Scenario {
+  std::string name;
+  std::vector<UavSpec> uavs;
+  std::vector<Zone> zones;
+  std::vector<std::string> zone_ids;  // zone_ids[j] names zones[j]
+  double separation = 0;              // 0: not required
+  std::vector<std::string> warnings;  // accepted but questionable input (e.g. d_s <= rho)
+};
+
+// Validates and converts a parsed scenario document. Throws InputError.
+Scenario parse_scenario(const nlohmann::json& doc);
+// Reads, parses (duplicate keys are errors too) and validates a scenario file. Throws InputError.
+Scenario load_scenario(const std::string& path);
+// The built-in sample scenario (planner/default_scenario.json, embedded at configure time).
+std::string_view default_scenario_json();
+
+// Reads a JSON file. Missing/unreadable file, syntax errors (with line and column), numbers
+// outside the binary64 range and duplicate object keys are InputErrors naming the file.
+nlohmann::json read_json_file(const std::string& path);
+// The same for text already in memory; `source` names it in messages.
+nlohmann::json parse_json_text(std::string_view text, const std::string& source);
+
+// Strict JSON-reading helpers shared by scenario.cpp and report.cpp (not a stable API).
+namespace jsonio {
+using json = nlohmann::json;
+// Path building: member("uavs[1]", "goal") = "uavs[1].goal"; keys that are not identifiers are
+// quoted: member("defaults", "a b") = "defaults[\"a b\"]". element("uavs", 1) = "uavs[1]".
+std::string member(const std::string& parent, std::string_view key);
+std::string element(const std::string& parent, std::size_t index);
+// The root document is named "(root)" in messages.
+std::string display(const std::string& path);
+[[noreturn]] void fail(const std::string& path, const std::string& detail);
+
+const json& object(const json& j, const std::string& path);
+const json& array(const json& j, const std::string& path);
+// Every key of the object `j` must be in `allowed`, else "<path>.<key>: unknown key".
+void only_keys(const json& j, const std::string& path, std::initializer_list<std::string_view> allowed);
+// The member or nullptr (j must be an object).
+const json* optional(const json& j, std::string_view key);
+const json& required(const json& j, const std::string& path, std::string_view key);
+double finite_number(const json& j, const std::string& path);
+std::string string(const json& j, const std::string& path);
+bool boolean(const json& j, const std::string& path);
+long integer(const json& j, const std::string& path);
+// [x, y] with finite numbers; `what` is the shape named in the message, e.g. "[x, y]".
+Complex<double> pair(const json& j, const std::string& path, const char* what = "[x, y]");
+}  // namespace jsonio
+
+}  // namespace phplan
