@@ -4,6 +4,7 @@ add_library(phplan_kernel STATIC
   hermite.cpp
   measures.cpp
   real_roots.cpp
+  nonnegativity.cpp
   curvature_certificate.cpp
   clearance_certificate.cpp
   separation_certificate.cpp

@@ -1,0 +1,158 @@
+// Separation certificate: branch and bound over arc-length (time) intervals. An s-interval maps
+// to a t-interval on each path (t(s) is monotone; the ends are verified by interval evaluation
+// of s(t)), whose control hull bounds the positions; boxes give the lower bound, interval
+// positions at one instant the upper bound.
+#include "certificates.h"
+#include "curve_piece.h"
+#include "measures.h"
+
+#include <CGAL/FPU.h>
+
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace phplan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Path {
+  std::array<Bernstein<Interval>, 2> xy;  // exact control points, enclosed
+  Bernstein<Interval> length;             // s(t)
+  PHQuintic<Interval> interval_curve;
+  const PHQuintic<double>* curve;
+
+  explicit Path(const PHQuintic<double>& c) : interval_curve(c.convert<Interval>()), curve(&c) {
+    const auto exact = c.convert<Rational>();
+    const auto xyq = exact.coordinates();
+    xy = {xyq[0].convert<Interval>(), xyq[1].convert<Interval>()};
+    length = exact.arc_length_polynomial().convert<Interval>();
+  }
+
+  // A parameter t with s(t) <= s certainly (below = true) or s(t) >= s certainly.
+  double parameter_bound(double s, bool below) const {
+    double t;
+    {
+      CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+      const double total = curve->arc_length();
+      t = s <= 0 ? 0.0 : s >= total ? 1.0 : parameter_at_arc_length(*curve, s);
+    }
+    for (int k = 0; k < 64; ++k) {
+      const Interval v = length(Interval(t));
+      if (below ? v.sup() <= s : v.inf() >= s) return t;
+      if (below ? t == 0.0 : t == 1.0) return t;
+      t = below ? std::max(0.0, std::nextafter(t, -1.0) - 4e-16 * k * k) : std::min(1.0, std::nextafter(t, 2.0) + 4e-16 * k * k);
+    }
+    return below ? 0.0 : 1.0;
+  }
+
+  // Box enclosing r([t0, t1]).
+  std::array<double, 4> box(double t0, double t1) const {
+    std::array<double, 4> b{kInf, kInf, -kInf, -kInf};
+    const Bernstein<Interval> x = t0 == t1 ? Bernstein<Interval>::constant(xy[0](Interval(t0))) : xy[0].restrict(Interval(t0), Interval(t1));
+    const Bernstein<Interval> y = t0 == t1 ? Bernstein<Interval>::constant(xy[1](Interval(t0))) : xy[1].restrict(Interval(t0), Interval(t1));
+    for (int i = 0; i <= x.degree(); ++i) {
+      b[0] = std::min(b[0], x[i].inf()); b[2] = std::max(b[2], x[i].sup());
+      b[1] = std::min(b[1], y[i].inf()); b[3] = std::max(b[3], y[i].sup());
+    }
+    return b;
+  }
+  // Enclosures of the position and the unit tangent at time s.
+  std::pair<Complex<Interval>, Complex<Interval>> state_at(double s) const {
+    const Interval t(parameter_bound(s, true), parameter_bound(s, false));
+    return {interval_curve.point(t), interval_curve.unit_tangent(t)};
+  }
+  // Box enclosing the positions over times [s0, s1].
+  std::array<double, 4> box_over(double s0, double s1) const {
+    return box(parameter_bound(s0, true), parameter_bound(s1, false));
+  }
+};
+
+// Upper bound of the distance between any point of box u and any point of box v.
+double box_max_distance(const std::array<double, 4>& u, const std::array<double, 4>& v) {
+  const Interval dx(std::max(std::abs((Interval(u[2]) - Interval(v[0])).sup()), std::abs((Interval(v[2]) - Interval(u[0])).sup())));
+  const Interval dy(std::max(std::abs((Interval(u[3]) - Interval(v[1])).sup()), std::abs((Interval(v[3]) - Interval(u[1])).sup())));
+  return CGAL::sqrt(dx * dx + dy * dy).sup();
+}
+
+// Lower bound of the distance from the origin to the segment p -> q (interval end points).
+double origin_segment_lower(const Complex<Interval>& p, const Complex<Interval>& q) {
+  const Complex<Interval> e = q - p;
+  const Interval len2 = norm2(e);
+  if (!(len2.inf() > 0)) return std::min(CGAL::sqrt(norm2(p)).inf(), CGAL::sqrt(norm2(q)).inf());
+  const Interval lambda = -dot(p, e) / len2;
+  if (lambda.sup() < 0) return CGAL::sqrt(norm2(p)).inf();
+  if (lambda.inf() > 1) return CGAL::sqrt(norm2(q)).inf();
+  return (CGAL::abs(cross(e, p)) / CGAL::sqrt(len2)).inf();  // distance to the line
+}
+
+struct Node {
+  double lower, s0, s1;
+  bool operator<(const Node& o) const { return lower > o.lower; }
+};
+
+}  // namespace
+
+SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b, double required,
+                                         double tolerance) {
+  SeparationCertificate cert;
+  cert.required = required;
+  CGAL::Protect_FPU_rounding<true> upward;
+  const Path pa(a), pb(b);
+  // The common flight time: up to the shorter length (rounded up; t is clamped to [0, 1], so a
+  // rounding excess adds only the end point, which is a real position).
+  const double horizon = std::min(pa.length[5].sup(), pb.length[5].sup());
+
+  double ub = kInf, ub_s = 0;
+  const auto evaluate = [&](double s) {
+    const double d = box_max_distance(pa.box_over(s, s), pb.box_over(s, s));
+    if (d < ub) { ub = d; ub_s = s; }
+  };
+  // Both fly at unit speed, so D(s) = r_a - r_b has |D''| <= |kappa_a| + |kappa_b| <= bound and
+  // D(s_m + u) lies within bound u^2 / 2 of the segment D(s_m) + u D'(s_m), |u| <= h / 2: a
+  // second-order lower bound, with the boxes' first-order one as a fallback.
+  double kappa_bound;
+  {
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+    kappa_bound = certify_curvature(a, 0, 1e-3).upper + certify_curvature(b, 0, 1e-3).upper;
+  }
+  const auto lower_of = [&](double s0, double s1) {
+    const double boxes = box_distance(pa.box_over(s0, s1), pb.box_over(s0, s1));
+    const double sm = 0.5 * (s0 + s1);
+    const Interval half = (Interval(s1) - Interval(s0)) / 2;
+    const auto [xa, ta] = pa.state_at(sm);
+    const auto [xb, tb] = pb.state_at(sm);
+    const Complex<Interval> d = xa - xb, dd = ta - tb;
+    const Interval slack = half * half / 2 * Interval(kappa_bound);
+    const double taylor = (Interval(origin_segment_lower(d - half * dd, d + half * dd)) - slack).inf();
+    return std::max({0.0, boxes, taylor});
+  };
+
+  evaluate(0);
+  evaluate(horizon);
+  std::priority_queue<Node> open;
+  open.push({lower_of(0, horizon), 0, horizon});
+  double settled = kInf;
+  while (!open.empty()) {
+    const Node n = open.top();
+    if (n.lower >= ub - tolerance) break;
+    open.pop();
+    ++cert.nodes;
+    const double mid = 0.5 * (n.s0 + n.s1);
+    if (!(mid > n.s0 && mid < n.s1)) { settled = std::min(settled, n.lower); continue; }
+    evaluate(mid);
+    for (const auto& [s0, s1] : {std::pair{n.s0, mid}, std::pair{mid, n.s1}}) {
+      const double lb = std::max(n.lower, lower_of(s0, s1));
+      if (lb >= ub - tolerance) settled = std::min(settled, lb);
+      else open.push({lb, s0, s1});
+    }
+  }
+  cert.lower = std::min({ub, settled, open.empty() ? kInf : open.top().lower});
+  cert.upper = ub;
+  if (required <= 0 || cert.lower >= required) cert.certified = true;
+  else if (ub < required) cert.witness_s = ub_s;
+  return cert;
+}
+
+}  // namespace phplan
