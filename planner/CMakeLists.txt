@@ -12,3 +12,7 @@ add_library(phplan_planner STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
 target_include_directories(phplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phplan_planner PUBLIC phplan_kernel nlohmann_json::nlohmann_json)
+target_sources(phplan_planner PRIVATE verify.cpp)
+
+add_executable(phplan phplan_main.cpp)
+target_link_libraries(phplan PRIVATE phplan_planner CLI11::CLI11)

@@ -213,7 +213,13 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   if (const json* v = optional(j, "bezier")) {  // derived from the preimage; shape checked only
     const std::string bp = member(p, "bezier");
     if (!v->is_array() || v->size() != 6) fail(bp, "expected 6 control points [x, y]");
-    for (std::size_t i = 0; i < 6; ++i) pair((*v)[i], element(bp, i));
+    for (std::size_t i = 0; i < 6; ++i) {  // may overflow where the definition does not
+      const json& q = (*v)[i];
+      const std::string qp = element(bp, i);
+      if (!q.is_array() || q.size() != 2) fail(qp, "expected [x, y]");
+      real(q[0], element(qp, 0));
+      real(q[1], element(qp, 1));
+    }
   }
   if (const json* v = optional(j, "length")) real(*v, member(p, "length"));  // derived; checked only
   if (const json* v = optional(j, "end_error")) u.end_error = real(*v, member(p, "end_error"));
@@ -299,8 +305,10 @@ void write_text_file_atomically(const std::string& path, const std::string& text
   fs::path tmp;
   for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
     const auto stamp = static_cast<unsigned long>(std::chrono::steady_clock::now().time_since_epoch().count());
-    tmp = dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                 std::to_string(counter++) + "." + std::to_string(stamp % 1000000));
+    std::string name = ".";
+    name.append(target.filename().string()).append(".tmp.").append(std::to_string(::getpid()));
+    name.append(".").append(std::to_string(counter++)).append(".").append(std::to_string(stamp % 1000000));
+    tmp = dir / name;
     fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);  // umask applies
     if (fd < 0 && errno != EEXIST) break;
   }

@@ -7,8 +7,8 @@
 // "-Infinity", "NaN" (the spellings Python's float() and JavaScript's Number() accept). The one
 // that occurs in practice: with no zones the clearance is +infinity, so clearance.lower and
 // clearance.upper are "Infinity" (and nearest_zone is omitted). Reading accepts these strings
-// wherever a bound, length or error is expected; the geometry (start, preimage, bezier, c0, c5)
-// must be finite numbers.
+// wherever a bound, length, error or derived coordinate (bezier) is expected; the defining data
+// (start, preimage) and c0, c5 must be finite numbers.
 //
 // Compatible extensions to the spec's shape: curvature and clearance carry `nodes`,
 // `exact_fallback` and (on failure) `witness_t`; separation carries `nodes` and `witness_s`

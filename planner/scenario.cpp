@@ -38,6 +38,8 @@ InputError::InputError(std::string json_path, std::string detail, std::string fi
       detail_(std::move(detail)),
       file_(std::move(file)) {}
 
+InputError::InputError(std::string message) : std::runtime_error(message), detail_(std::move(message)) {}
+
 std::string InputError::with_file() const {
   if (file_.empty() || path_.empty()) return what();
   return file_ + ": " + what();

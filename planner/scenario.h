@@ -20,9 +20,12 @@ namespace phplan {
 // "uavs[1].goal.heading_deg: expected a finite number". Errors about the file as a whole
 // (cannot be read, JSON syntax) have an empty json_path and what() = "<file>: <detail>" with the
 // parse position in the detail. file() names the file when the error came from load_*().
+// The one-argument form carries a message that is not about a JSON value.
 class InputError : public std::runtime_error {
  public:
   InputError(std::string json_path, std::string detail, std::string file = {});
+  // A preformatted message (e.g. from a command-line option): json_path() is empty.
+  explicit InputError(std::string message);
 
   const std::string& json_path() const { return path_; }
   const std::string& detail() const { return detail_; }

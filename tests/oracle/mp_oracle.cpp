@@ -577,4 +577,20 @@ std::string describe_zone(const Zone& z) {
   return os.str();
 }
 
+std::vector<OracleCurve> hermite_branches(const Complex<double>& p0, const Complex<double>& p5,
+                                          const Complex<double>& d0, const Complex<double>& d5) {
+  const MpC P0(p0), P5(p5), D0(d0), D5(d5);
+  const MpC w0 = csqrt(D0);
+  std::vector<OracleCurve> out;
+  for (int k = 0; k < 4; ++k) {
+    MpC w2 = csqrt(D5);
+    if (k & 2) w2 = -w2;
+    MpC root = csqrt(Mp(120) * (P5 - P0) - Mp(15) * (D0 + D5) + Mp(10) * (w0 * w2));
+    if (k & 1) root = -root;
+    const MpC w1 = Mp(-0.75) * (w0 + w2) + Mp(0.25) * root;
+    out.emplace_back(P0, w0, w1, w2);
+  }
+  return out;
+}
+
 }  // namespace phplan::oracle

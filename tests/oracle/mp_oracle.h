@@ -235,4 +235,11 @@ Extremum minimize_on_grid(const std::vector<double>& grid, const std::function<d
 
 std::string describe_zone(const Zone& z);
 
+// ---- Hermite interpolation ----------------------------------------------------------------
+// The four PH quintics through (p0, p5) with r'(0) = d0, r'(1) = d5, in MPFR:
+// w0 = sqrt(d0) (principal), w2 = s2 sqrt(d5), w1 = -(3/4)(w0 + w2) + sr (1/4) sqrt(120 (p5 - p0)
+// - 15 (d0 + d5) + 10 w0 w2), with s2 = (k & 2) ? -1 : 1, sr = (k & 1) ? -1 : 1 (hermite.h).
+std::vector<OracleCurve> hermite_branches(const Complex<double>& p0, const Complex<double>& p5,
+                                          const Complex<double>& d0, const Complex<double>& d5);
+
 }  // namespace phplan::oracle

@@ -290,7 +290,8 @@ TEST(Report, ForeignMinimalReportParses) {
   EXPECT_EQ(u.id, "A");
   EXPECT_EQ(u.curve.start(), Complex<double>(1, 2));
   EXPECT_EQ(u.curve.preimage()[1], Complex<double>(1, 0));
-  EXPECT_EQ(u.curve.end(), Complex<double>(2, 2));  // r' = 1: a unit segment
+  // r' = 1: the unit segment from (1, 2) to (2, 2), exactly.
+  EXPECT_TRUE(u.curve.convert<Rational>().end() == Complex<Rational>(Rational(2), Rational(2)));
   EXPECT_FALSE(u.c0 || u.c5 || u.curvature || u.clearance || u.end_error || u.nearest_zone_id);
   EXPECT_TRUE(r.scenario.empty());
   EXPECT_TRUE(r.stages.empty());

@@ -1,0 +1,171 @@
+// The phplan command line: `phplan hermite` (inspect the kernel), `phplan verify` (re-check a
+// plan report), `phplan --version`. Exit codes: 0 success, 1 a claim does not hold, 2 bad input.
+#include "hermite.h"
+#include "measures.h"
+#include "report.h"
+#include "verify.h"
+
+#include <phplan/version.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+
+using namespace phplan;
+
+namespace {
+
+// "X,Y" or "X,Y,H" as finite numbers; the error names the option.
+std::vector<double> numbers(const std::string& text, std::size_t count, const std::string& option) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double x;
+    try { x = std::stod(item, &used); } catch (const std::exception&) { used = 0; }
+    if (used == 0 || used != item.size() || !std::isfinite(x))
+      throw InputError(option, "expected " + std::to_string(count) + " comma-separated finite numbers, got \"" + text + "\"");
+    v.push_back(x);
+  }
+  if (v.size() != count)
+    throw InputError(option, "expected " + std::to_string(count) + " comma-separated finite numbers, got \"" + text + "\"");
+  return v;
+}
+
+nlohmann::ordered_json xy(const Complex<double>& z) { return nlohmann::ordered_json::array({z.re, z.im}); }
+
+nlohmann::ordered_json hermite_json(const HermiteBranches& b) {
+  nlohmann::ordered_json out;
+  out["branches"] = nlohmann::ordered_json::array();
+  for (int k = 0; k < 4; ++k) {
+    const PHQuintic<double>& c = b.curves[k];
+    nlohmann::ordered_json branch;
+    branch["preimage"] = {{"w0", xy(c.preimage()[0])}, {"w1", xy(c.preimage()[1])}, {"w2", xy(c.preimage()[2])}};
+    branch["bezier"] = nlohmann::ordered_json::array();
+    for (const auto& p : c.convert<Rational>().control_points()) branch["bezier"].push_back(xy(convert<double>(p)));
+    branch["length"] = c.convert<Rational>().arc_length().get_d();
+    branch["bending_energy"] = b.bending_energy[k];
+    branch["rotation_index"] = rotation_index(c);
+    branch["max_abs_curvature"] = max_abs_curvature_estimate(c);
+    out["branches"].push_back(branch);
+  }
+  out["chosen"] = b.chosen;
+  return out;
+}
+
+std::string fixed(double v, int digits = 6) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+int run_verify(const std::string& scenario_path, const std::string& report_path, bool json) {
+  const Scenario scenario = load_scenario(scenario_path);
+  const PlanReport report = load_report(report_path);
+  const Verification v = verify_report(scenario, report);
+  if (json) {
+    nlohmann::ordered_json out;
+    out["scenario"] = scenario.name;
+    out["ok"] = v.ok();
+    out["uavs"] = nlohmann::ordered_json::array();
+    for (const VerifiedUav& u : v.uavs) out["uavs"].push_back(to_ordered_json(u.uav));
+    out["equal_lengths"] = v.equal_lengths;
+    out["length_spread"] = v.length_spread;
+    out["separation"] = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < v.separations.size(); ++i) {
+      const auto& s = v.separations[i];
+      nlohmann::ordered_json j{{"lower", s.lower}, {"upper", s.upper}, {"required", s.required},
+                               {"pair", {v.pairs[i].first, v.pairs[i].second}}, {"certified", s.certified}};
+      if (s.witness_s) j["witness_s"] = *s.witness_s;
+      out["separation"].push_back(j);
+    }
+    out["failures"] = v.failures;
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf("%-10s %-14s %-24s %-24s %s\n", "uav", "length", "max |kappa| (limit)", "min clearance (req.)", "pose");
+    for (const VerifiedUav& u : v.uavs) {
+      const auto& k = *u.uav.curvature;
+      const auto& c = *u.uav.clearance;
+      std::printf("%-10s %-14s %-24s %-24s %s\n", u.uav.id.c_str(), fixed(u.uav.curve.arc_length(), 10).c_str(),
+                  (fixed(k.upper) + " (" + fixed(k.limit) + ") " + (k.certified ? "ok" : "FAIL")).c_str(),
+                  (fixed(c.lower) + " (" + fixed(c.required) + ") " + (c.certified ? "ok" : "FAIL")).c_str(),
+                  u.pose_ok ? "ok" : "FAIL");
+    }
+    for (std::size_t i = 0; i < v.separations.size(); ++i)
+      std::printf("separation %s/%s: min %s (required %s) %s\n", v.pairs[i].first.c_str(), v.pairs[i].second.c_str(),
+                  fixed(v.separations[i].lower).c_str(), fixed(v.separations[i].required).c_str(),
+                  v.separations[i].certified ? "ok" : "FAIL");
+    std::printf("equal lengths: %s (spread %s)\n", v.equal_lengths ? "ok" : "FAIL", fixed(v.length_spread).c_str());
+    for (const std::string& f : v.failures) std::printf("FAILED: %s\n", f.c_str());
+    std::printf("%s\n", v.ok() ? "all claims hold" : "some claims do not hold");
+  }
+  return v.ok() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"phplan: certified PH-quintic path planning for UAV fleets"};
+  app.set_version_flag("--version", std::string("phplan ") + PHPLAN_VERSION);
+  app.require_subcommand(0, 1);
+
+  CLI::App* hermite = app.add_subcommand("hermite", "the four PH quintics for Hermite data, as JSON");
+  std::string p0, p5, d0, d5, from, to;
+  double c0 = 0, c5 = 0;
+  hermite->add_option("--p0", p0, "start point X,Y");
+  hermite->add_option("--p5", p5, "end point X,Y");
+  hermite->add_option("--d0", d0, "start derivative X,Y");
+  hermite->add_option("--d5", d5, "end derivative X,Y");
+  hermite->add_option("--from", from, "start pose X,Y,HEADING_DEG");
+  hermite->add_option("--to", to, "goal pose X,Y,HEADING_DEG");
+  hermite->add_option("--c0", c0, "parametric speed at the start (pose form)");
+  hermite->add_option("--c5", c5, "parametric speed at the end (pose form)");
+
+  CLI::App* verify = app.add_subcommand("verify", "re-check every claim of a plan report against a scenario");
+  std::string scenario_path, report_path;
+  bool json = false;
+  verify->add_option("SCENARIO", scenario_path, "scenario JSON")->required();
+  verify->add_option("REPORT", report_path, "plan report JSON")->required();
+  verify->add_flag("--json", json, "print the per-UAV certificate objects as JSON");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (*verify) return run_verify(scenario_path, report_path, json);
+    HermiteData data;
+    const bool vector_form = !p0.empty() || !p5.empty() || !d0.empty() || !d5.empty();
+    const bool pose_form = !from.empty() || !to.empty() || c0 != 0 || c5 != 0;
+    if (vector_form && pose_form) throw InputError("hermite", "give either --p0/--p5/--d0/--d5 or --from/--to/--c0/--c5");
+    if (vector_form) {
+      for (auto [text, name] : {std::pair{&p0, "--p0"}, {&p5, "--p5"}, {&d0, "--d0"}, {&d5, "--d5"}})
+        if (text->empty()) throw InputError(name, "required with the vector form");
+      const auto a = numbers(p0, 2, "--p0"), b = numbers(p5, 2, "--p5"), c = numbers(d0, 2, "--d0"), d = numbers(d5, 2, "--d5");
+      data = {{a[0], a[1]}, {b[0], b[1]}, {c[0], c[1]}, {d[0], d[1]}};
+    } else {
+      // Built-in pose pair (UAV1 of the seed paper's example) unless given.
+      const auto f = from.empty() ? std::vector<double>{0, 0, 90} : numbers(from, 3, "--from");
+      const auto t = to.empty() ? std::vector<double>{30, 24, 0} : numbers(to, 3, "--to");
+      const double distance = std::hypot(t[0] - f[0], t[1] - f[1]);
+      const double deg = std::numbers::pi / 180;
+      data = pose_hermite({f[0], f[1], f[2] * deg}, {t[0], t[1], t[2] * deg}, c0 != 0 ? c0 : distance,
+                          c5 != 0 ? c5 : distance);
+    }
+    std::cout << hermite_json(hermite_branches(data)).dump(2) << "\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "phplan: " << e.with_file() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "phplan: " << e.what() << "\n";
+    return 2;
+  }
+}

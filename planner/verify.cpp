@@ -1,0 +1,89 @@
+#include "verify.h"
+
+#include "certificates.h"
+#include "hermite.h"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace phplan {
+namespace {
+
+double heading_error(const Complex<double>& direction, double heading) {
+  const double d = std::atan2(direction.im, direction.re) - heading;
+  return std::abs(std::remainder(d, 2 * std::numbers::pi));
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Verification verify_report(const Scenario& scenario, const PlanReport& report) {
+  Verification out;
+  double lmin = INFINITY, lmax = -INFINITY;
+  for (std::size_t i = 0; i < scenario.uavs.size(); ++i) {
+    const UavSpec& spec = scenario.uavs[i];
+    const UavReport* found = nullptr;
+    for (const UavReport& u : report.uavs)
+      if (u.id == spec.id) found = &u;
+    if (!found) throw InputError("uavs", "the report has no path for UAV \"" + spec.id + "\"");
+
+    VerifiedUav v;
+    v.uav.id = spec.id;
+    v.uav.c0 = found->c0;
+    v.uav.c5 = found->c5;
+    v.uav.curve = found->curve;
+    const PHQuintic<double>& c = v.uav.curve;
+    const Complex<double> start{spec.start.x, spec.start.y}, goal{spec.goal.x, spec.goal.y};
+    v.start_error = std::hypot(c.start().re - start.re, c.start().im - start.im);  // both binary64
+    v.uav.end_error = end_point_error(c, goal);
+    const auto w = c.preimage();
+    v.start_heading_error = heading_error(w[0] * w[0], spec.start.heading);
+    v.goal_heading_error = heading_error(w[2] * w[2], spec.goal.heading);
+    const double scale = std::max({1.0, std::abs(goal.re), std::abs(goal.im), std::abs(start.re), std::abs(start.im)});
+    v.pose_ok = v.start_error == 0 && *v.uav.end_error <= kPoseTolerance * scale &&
+                v.start_heading_error <= kPoseTolerance && v.goal_heading_error <= kPoseTolerance;
+    if (!v.pose_ok)
+      out.failures.push_back(spec.id + ": pose not met (start error " + fmt(v.start_error) + ", goal error " +
+                             fmt(*v.uav.end_error) + ", heading errors " + fmt(v.start_heading_error) + ", " +
+                             fmt(v.goal_heading_error) + " rad)");
+
+    v.uav.curvature = certify_curvature(c, 1.0 / spec.min_turn_radius);
+    if (!v.uav.curvature->certified)
+      out.failures.push_back(spec.id + ": curvature bound 1/" + fmt(spec.min_turn_radius) + " not certified (max |kappa| in [" +
+                             fmt(v.uav.curvature->lower) + ", " + fmt(v.uav.curvature->upper) + "])");
+    v.uav.clearance = certify_clearance(c, scenario.zones, spec.safety_margin);
+    if (v.uav.clearance->nearest_zone >= 0) v.uav.nearest_zone_id = scenario.zone_ids[v.uav.clearance->nearest_zone];
+    if (!v.uav.clearance->certified)
+      out.failures.push_back(spec.id + ": clearance " + fmt(spec.safety_margin) + " not certified (min clearance in [" +
+                             fmt(v.uav.clearance->lower) + ", " + fmt(v.uav.clearance->upper) + "]" +
+                             (v.uav.nearest_zone_id ? ", zone " + *v.uav.nearest_zone_id : std::string()) + ")");
+    const double length = c.arc_length();
+    lmin = std::min(lmin, length);
+    lmax = std::max(lmax, length);
+    out.uavs.push_back(std::move(v));
+  }
+  out.length_spread = lmax - lmin;
+  out.equal_lengths = out.length_spread <= kLengthTolerance * lmax;
+  if (!out.equal_lengths) out.failures.push_back("lengths differ by " + fmt(out.length_spread) + " (arrival not simultaneous)");
+
+  if (scenario.separation > 0)
+    for (std::size_t i = 0; i < out.uavs.size(); ++i)
+      for (std::size_t j = i + 1; j < out.uavs.size(); ++j) {
+        const SeparationCertificate s = certify_separation(out.uavs[i].uav.curve, out.uavs[j].uav.curve, scenario.separation);
+        out.pairs.push_back({out.uavs[i].uav.id, out.uavs[j].uav.id});
+        out.separations.push_back(s);
+        if (!s.certified)
+          out.failures.push_back(out.uavs[i].uav.id + "/" + out.uavs[j].uav.id + ": separation " + fmt(scenario.separation) +
+                                 " not certified (min distance in [" + fmt(s.lower) + ", " + fmt(s.upper) + "])");
+      }
+  return out;
+}
+
+}  // namespace phplan

@@ -1,0 +1,37 @@
+// `phplan verify`: re-derive every claim of a plan report from the exact curves it names
+// (start + preimage only; the report's own numbers are never trusted) against a scenario.
+#pragma once
+
+#include "report.h"
+#include "scenario.h"
+
+#include <string>
+#include <vector>
+
+namespace phplan {
+
+struct VerifiedUav {
+  UavReport uav;              // the rebuilt curve with freshly computed certificates
+  double start_error = 0;     // |r(0) - start|, exact
+  double start_heading_error = 0, goal_heading_error = 0;  // radians
+  bool pose_ok = false;       // start, goal and headings met within kPoseTolerance
+};
+
+struct Verification {
+  std::vector<VerifiedUav> uavs;
+  bool equal_lengths = true;  // all lengths within kLengthTolerance (relative) of each other
+  double length_spread = 0;   // max L - min L
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::vector<SeparationCertificate> separations;
+  std::vector<std::string> failures;  // one line per claim that does not hold
+  bool ok() const { return failures.empty(); }
+};
+
+// Binary64 curves meet their end data only up to rounding; these are the accepted residuals.
+inline constexpr double kPoseTolerance = 1e-9;    // relative to max(1, |coordinates|); radians
+inline constexpr double kLengthTolerance = 1e-9;  // relative to the longest path
+
+// Throws InputError when a scenario UAV has no path in the report.
+Verification verify_report(const Scenario& scenario, const PlanReport& report);
+
+}  // namespace phplan

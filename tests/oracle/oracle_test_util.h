@@ -1,0 +1,184 @@
+// Shared helpers for the oracle tests: deterministic random generation, case builders and a
+// failure log that prints complete reproducers (seed, index, exact curve data as %.17g and hex).
+#pragma once
+
+#include "mp_oracle.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <complex>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace phplan::oracle::testing {
+
+// Number of random curves per certificate family: PHPLAN_ORACLE_CURVES (default 1000). A
+// longer documented run: PHPLAN_ORACLE_CURVES=100000 ./oracle_tests
+inline int curve_count(int fallback = 1000) {
+  if (const char* e = std::getenv("PHPLAN_ORACLE_CURVES")) {
+    const long v = std::strtol(e, nullptr, 10);
+    if (v > 0) return static_cast<int>(v);
+  }
+  return fallback;
+}
+// A smaller count for the measure tests and the non-certificate families (scaled with the
+// environment count so a long run also runs these longer).
+inline int scaled_count(int base) {
+  const long n = static_cast<long>(base) * curve_count() / 1000;
+  return static_cast<int>(std::max(1L, n));
+}
+// Base seed: PHPLAN_ORACLE_SEED (default fixed) XOR a per-test constant.
+inline std::uint64_t base_seed(std::uint64_t test_id) {
+  std::uint64_t s = 0x9e3779b97f4a7c15ULL;
+  if (const char* e = std::getenv("PHPLAN_ORACLE_SEED")) s = std::strtoull(e, nullptr, 0);
+  return s ^ (test_id * 0xbf58476d1ce4e5b9ULL);
+}
+
+// splitmix64: deterministic and platform-independent (std distributions are not).
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : s_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s_ += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform(double a, double b) { return a + (b - a) * uniform(); }
+  int integer(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1)); }
+  bool coin(double p = 0.5) { return uniform() < p; }
+  Complex<double> in_box(double h) { return {uniform(-h, h), uniform(-h, h)}; }
+  Complex<double> polar(double r) {
+    const double a = uniform(0, 2 * M_PI);
+    return {r * std::cos(a), r * std::sin(a)};
+  }
+
+ private:
+  std::uint64_t s_;
+};
+inline std::uint64_t case_seed(std::uint64_t base, int index) {
+  return base + 0x632be59bd9b4e019ULL * static_cast<std::uint64_t>(index + 1);
+}
+
+inline std::string fmt(double x) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.17g", x);
+  return b;
+}
+inline std::string fmtc(const Complex<double>& z) { return "(" + fmt(z.re) + ", " + fmt(z.im) + ")"; }
+inline std::string describe(const PHQuintic<double>& c) { return OracleCurve(c).describe(); }
+inline std::string describe_zones(std::span<const Zone> zones) {
+  std::string s;
+  for (std::size_t k = 0; k < zones.size(); ++k) s += "[" + std::to_string(k) + "] " + describe_zone(zones[k]) + " ";
+  return s;
+}
+inline double ulp(double x) {
+  x = std::abs(x);
+  if (!std::isfinite(x)) return 0;
+  return std::nextafter(x, INFINITY) - x;
+}
+
+// Collects failures by kind; prints the first few reproducers in full and a summary.
+class FailureLog {
+ public:
+  explicit FailureLog(std::string name) : name_(std::move(name)), start_(std::chrono::steady_clock::now()) {}
+  void add(const std::string& kind, const std::string& message) {
+    ++count_;
+    ++by_kind_[kind];
+    if (count_ <= kPrintLimit) ADD_FAILURE() << "[" << name_ << "] " << kind << ": " << message;
+  }
+  int count() const { return count_; }
+  void checked() { ++checked_; }
+  // Call at the end of the test.
+  void finish() {
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    std::ostringstream os;
+    os << "[" << name_ << "] checked " << checked_ << " cases in " << secs << " s; failures " << count_;
+    for (const auto& [k, n] : by_kind_) os << "  " << k << "=" << n;
+    std::printf("%s\n", os.str().c_str());
+    EXPECT_EQ(count_, 0) << os.str();
+  }
+
+ private:
+  static constexpr int kPrintLimit = 12;
+  std::string name_;
+  int count_ = 0;
+  long checked_ = 0;
+  std::map<std::string, int> by_kind_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// ---- curve generators --------------------------------------------------------------------
+inline PHQuintic<double> random_curve(Rng& g, double pbox = 3, double wbox = 2) {
+  return PHQuintic<double>(g.in_box(pbox), g.in_box(wbox), g.in_box(wbox), g.in_box(wbox));
+}
+
+// A curve whose preimage nearly vanishes: w(t0) = eps * e^{i theta} with w'(t0) = D, so that
+// |w| ~ eps around t0 (theta perpendicular to D unless `free_angle`, which lets the minimum of |w|
+// drop well below eps). t0 may be an end point.
+inline PHQuintic<double> near_degenerate_curve(Rng& g, double* eps_out = nullptr, double* t0_out = nullptr) {
+  const int mode = g.integer(0, 9);
+  const double t0 = mode == 0 ? 0.0 : mode == 1 ? 1.0 : g.uniform(0.05, 0.95);
+  const double eps = std::pow(10.0, g.uniform(-3.5, -2.0));
+  const std::complex<double> D(g.uniform(-3, 3), g.uniform(-3, 3));
+  const double th = (mode == 9) ? g.uniform(0, 2 * M_PI) : std::arg(D) + M_PI / 2 + g.uniform(-0.2, 0.2);
+  const std::complex<double> wt0 = std::polar(eps, th);
+  const std::complex<double> c(g.uniform(-2, 2), g.uniform(-2, 2));  // w(t) = wt0 + D (t-t0) + c (t-t0)^2
+  auto w = [&](double t) { return wt0 + D * (t - t0) + c * ((t - t0) * (t - t0)); };
+  const std::complex<double> w0 = w(0), w2 = w(1), wh = w(0.5);
+  const std::complex<double> w1 = 2.0 * wh - 0.5 * (w0 + w2);
+  if (eps_out) *eps_out = eps;
+  if (t0_out) *t0_out = t0;
+  return PHQuintic<double>(g.in_box(3), {w0.real(), w0.imag()}, {w1.real(), w1.imag()}, {w2.real(), w2.imag()});
+}
+
+// ---- zone generators ---------------------------------------------------------------------
+inline PolygonZone maybe_reverse(Rng& g, PolygonZone p) {
+  if (g.coin()) std::reverse(p.vertices.begin(), p.vertices.end());
+  return p;
+}
+// Convex: vertices on a circle at sorted random angles (gaps < pi so the centre is inside).
+inline PolygonZone convex_polygon(Rng& g, Complex<double> c, double R) {
+  const int n = g.integer(3, 8);
+  std::vector<double> ang;
+  for (int k = 0; k < n; ++k) ang.push_back(2 * M_PI * (k + g.uniform(0.1, 0.9)) / n);
+  PolygonZone p;
+  const double rot = g.uniform(0, 2 * M_PI);
+  for (double a : ang) p.vertices.push_back({c.re + R * std::cos(a + rot), c.im + R * std::sin(a + rot)});
+  return maybe_reverse(g, p);
+}
+// Non-convex: star-shaped about c with alternating long and short radii.
+inline PolygonZone star_polygon(Rng& g, Complex<double> c, double R) {
+  const int n = 2 * g.integer(3, 6);
+  PolygonZone p;
+  const double rot = g.uniform(0, 2 * M_PI);
+  for (int k = 0; k < n; ++k) {
+    const double a = rot + 2 * M_PI * (k + g.uniform(-0.2, 0.2)) / n;
+    const double r = (k % 2 == 0) ? R * g.uniform(0.8, 1.0) : R * g.uniform(0.25, 0.6);
+    p.vertices.push_back({c.re + r * std::cos(a), c.im + r * std::sin(a)});
+  }
+  return maybe_reverse(g, p);
+}
+inline Zone random_zone(Rng& g, Complex<double> c, double R) {
+  switch (g.integer(0, 2)) {
+    case 0: return DiscZone{c, R};
+    case 1: return convex_polygon(g, c, R);
+    default: return star_polygon(g, c, R);
+  }
+}
+
+inline Mp mp_from_rational(const mpq_class& q) { return Mp(q); }
+inline bool rel_close(const Mp& got, const Mp& want, double rel, double abs_floor = 0) {
+  return abs(got - want) <= Mp(rel) * abs(want) + Mp(abs_floor);
+}
+
+}  // namespace phplan::oracle::testing
