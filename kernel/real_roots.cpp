@@ -160,6 +160,8 @@ std::optional<Rational> find_negative_point(const Poly& f0, const Rational& a, c
     cuts.push_back(hi);
   }
   cuts.push_back(b);
+  for (const Rational& t : cuts)  // a cut shared by two isolating intervals lies between roots
+    if (evaluate(f, t) < 0) return t;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (cuts[i] == cuts[i + 1]) continue;
     // A cell holds no root of `odd` inside; f's sign there is that of any non-root point.

@@ -1,1 +1,8 @@
-# kernel unit tests are registered here
+phplan_test(kernel_tests
+  bernstein_test.cpp
+  ph_quintic_test.cpp
+  hermite_test.cpp
+  offset_test.cpp
+  real_roots_test.cpp
+  certificates_test.cpp
+  LIBS phplan_kernel)
