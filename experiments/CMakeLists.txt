@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_hermite bench_hermite.cpp)
 target_link_libraries(bench_hermite PRIVATE phplan_kernel benchmark::benchmark)
+add_executable(bench_certificates bench_certificates.cpp)
+target_link_libraries(bench_certificates PRIVATE phplan_kernel benchmark::benchmark)

@@ -28,6 +28,14 @@ struct CurvatureCertificate {
 CurvatureCertificate certify_curvature(const PHQuintic<double>& curve, double kappa_max,
                                        double tolerance = 1e-9);
 
+// The decision alone (no enclosure): max |kappa| <= kappa_max, proven either way.
+struct CurvatureDecision {
+  bool holds = false;
+  std::optional<double> witness_t;  // when !holds: |kappa(witness_t)| > kappa_max, proven
+  long nodes = 0;
+};
+CurvatureDecision decide_curvature(const PHQuintic<double>& curve, double kappa_max);
+
 struct ClearanceCertificate {
   bool certified = false;        // proven: dist(r(t), zone) >= required for all t, all zones
   double lower = 0, upper = 0;   // lower <= min_{t, zone} dist(r(t), zone) <= upper

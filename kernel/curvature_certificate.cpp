@@ -57,6 +57,11 @@ double abs_curvature_lower(const PHQuintic<double>& curve, double t) {
 
 }  // namespace
 
+CurvatureDecision decide_curvature(const PHQuintic<double>& curve, double kappa_max) {
+  const Decision d = decide(curve, kappa_max);
+  return {d.holds, d.witness_t, d.nodes};
+}
+
 CurvatureCertificate certify_curvature(const PHQuintic<double>& curve, double kappa_max, double tolerance) {
   CurvatureCertificate c;
   c.limit = kappa_max;
