@@ -72,6 +72,9 @@ nlohmann::ordered_json to_ordered_json(const UavReport& uav);
 // `preimage`; everything else is optional. Unknown keys are errors, except inside `stages`
 // items, which are read leniently (unknown keys ignored, non-object `uavs` entries skipped).
 // Wrong types are InputError naming the JSON path, e.g. "uavs[0].preimage.w1: expected [re, im]".
+// `bezier` and `length` are derived from start + preimage, so they are shape-checked and
+// dropped; clearance.nearest_zone is kept as nearest_zone_id (the certificate's zone index,
+// which needs the scenario, is left at -1).
 PlanReport parse_report(const nlohmann::json& doc);
 PlanReport load_report(const std::string& path);
 

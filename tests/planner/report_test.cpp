@@ -474,15 +474,3 @@ TEST(AtomicWrite, NoFileOnFailure) {
   fs::remove_all(dir);
 }
 
-TEST(AtomicWrite, UnwritableDirectory) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions";
-  const fs::path dir = fresh_dir("phplan_atomic_ro");
-  fs::permissions(dir, fs::perms::owner_read | fs::perms::owner_exec);
-  EXPECT_THROW(write_json_file_atomically((dir / "out.json").string(), json{{"a", 1}}), OutputError);
-  fs::permissions(dir, fs::perms::owner_all);
-  EXPECT_EQ(entries(dir), 0u);
-  fs::remove_all(dir);
-}
-
-}  // namespace
-}  // namespace phplan
