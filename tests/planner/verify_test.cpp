@@ -1,0 +1,73 @@
+// verify rebuilds curves from start + preimage only and re-derives every claim.
+#include "hermite.h"
+#include "verify.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace phplan;
+
+namespace {
+
+// One UAV, no zones: a gentle Hermite path whose claims all hold.
+Scenario gentle_scenario(double rho) {
+  return parse_scenario(nlohmann::json::parse(R"({
+    "name": "gentle", "defaults": {"min_turn_radius": )" + std::to_string(rho) + R"(, "safety_margin": 0.5},
+    "uavs": [{"id": "A", "start": {"x": 0, "y": 0, "heading_deg": 0}, "goal": {"x": 20, "y": 5, "heading_deg": 0}}],
+    "zones": []})"));
+}
+
+// A foreign report: only id, start and preimage.
+nlohmann::json foreign_report(const PHQuintic<double>& c) {
+  const auto& w = c.preimage();
+  return {{"uavs", {{{"id", "A"}, {"start", {c.start().re, c.start().im}},
+                     {"preimage", {{"w0", {w[0].re, w[0].im}}, {"w1", {w[1].re, w[1].im}}, {"w2", {w[2].re, w[2].im}}}}}}}};
+}
+
+}  // namespace
+
+TEST(Verify, ForeignMinimalReportWhoseClaimsHold) {
+  const Scenario s = gentle_scenario(3.0);
+  const auto c = hermite_least_energy(pose_hermite(s.uavs[0].start, s.uavs[0].goal, 20, 20));
+  const Verification v = verify_report(s, parse_report(foreign_report(c)));
+  ASSERT_EQ(v.uavs.size(), 1u);
+  EXPECT_TRUE(v.ok()) << (v.failures.empty() ? "" : v.failures[0]);
+  EXPECT_TRUE(v.uavs[0].uav.curvature->certified);
+  EXPECT_TRUE(v.uavs[0].uav.clearance->certified);
+  EXPECT_LE(*v.uavs[0].uav.end_error, 1e-12);
+}
+
+TEST(Verify, CurvatureViolationAndWrongGoalAreReported) {
+  // rho = 1000 cannot be met by this S-bend.
+  const Scenario s = gentle_scenario(1000.0);
+  const auto c = hermite_least_energy(pose_hermite(s.uavs[0].start, s.uavs[0].goal, 20, 20));
+  const Verification v = verify_report(s, parse_report(foreign_report(c)));
+  EXPECT_FALSE(v.ok());
+  EXPECT_FALSE(v.uavs[0].uav.curvature->certified);
+  // The same path checked against a different goal fails the pose claim.
+  Scenario moved = gentle_scenario(3.0);
+  moved.uavs[0].goal.y = 5.5;
+  EXPECT_FALSE(verify_report(moved, parse_report(foreign_report(c))).uavs[0].pose_ok);
+}
+
+TEST(Verify, MissingUavIsAnInputError) {
+  Scenario s = gentle_scenario(3.0);
+  s.uavs[0].id = "B";
+  const auto c = hermite_least_energy(pose_hermite(s.uavs[0].start, s.uavs[0].goal, 20, 20));
+  EXPECT_THROW(verify_report(s, parse_report(foreign_report(c))), InputError);
+}
+
+TEST(Verify, SampleScenarioInitialPathsFailAsInThePaper) {
+  // The paper's Fig. 5: the minimum-energy paths before tuning violate the bounds.
+  const Scenario s = parse_scenario(nlohmann::json::parse(default_scenario_json()));
+  PlanReport r;
+  for (const UavSpec& u : s.uavs) {
+    const double c = std::hypot(u.goal.x - u.start.x, u.goal.y - u.start.y);
+    r.uavs.push_back({u.id, c, c, hermite_least_energy(pose_hermite(u.start, u.goal, c, c)), {}, {}, {}, {}});
+  }
+  const Verification v = verify_report(s, r);
+  EXPECT_FALSE(v.ok());
+  EXPECT_EQ(v.separations.size(), 1u);
+  for (const VerifiedUav& u : v.uavs) EXPECT_TRUE(u.pose_ok);
+}
