@@ -9,7 +9,6 @@
 #include <fstream>
 #include <limits>
 #include <random>
-#include <unistd.h>
 
 namespace phplan {
 namespace {
@@ -474,3 +473,6 @@ TEST(AtomicWrite, NoFileOnFailure) {
   fs::remove_all(dir);
 }
 
+
+}  // namespace
+}  // namespace phplan
