@@ -21,6 +21,19 @@ std::array<Bernstein<T>, 2> bound_polynomials(const PHQuintic<T>& curve, const T
   return {ks2 - n, ks2 + n};
 }
 
+// The preimage of the piece [a, b], reparametrised to [0, 1] (degree-2 de Casteljau).
+std::array<Complex<Interval>, 3> restricted_preimage(const PHQuintic<Interval>& c, double a, double b) {
+  const auto& w = c.preimage();
+  std::array<Bernstein<Interval>, 2> uv{Bernstein<Interval>({w[0].re, w[1].re, w[2].re}),
+                                        Bernstein<Interval>({w[0].im, w[1].im, w[2].im})};
+  std::array<Complex<Interval>, 3> out;
+  for (int k = 0; k < 2; ++k) {
+    const Bernstein<Interval> r = uv[k].restrict(Interval(a), Interval(b));
+    for (int i = 0; i < 3; ++i) (k == 0 ? out[i].re : out[i].im) = r[i];
+  }
+  return out;
+}
+
 struct Decision {
   bool holds = false;
   std::optional<double> witness_t;
@@ -39,7 +52,17 @@ Decision decide(const PHQuintic<double>& curve, double K) {
       const PHQuintic<Rational> cr = curve.convert<Rational>();
       return bound_polynomials(cr, Rational(K))[side].restrict(Rational(a), Rational(b));
     };
-    const NonnegativityResult r = prove_nonnegative(fi[side], exact_on);
+    // On a piece [a, b], w restricted (degree 2) gives sigma and the numerator with errors
+    // relative to their size there: n_piece = 2 Im(conj(w_p) dw_p/du) / (b - a).
+    const auto interval_on = [&](double a, double b) {
+      const std::array<Complex<Interval>, 3> w = restricted_preimage(ci, a, b);
+      const PHQuintic<Interval> piece(Complex<Interval>(), w[0], w[1], w[2]);
+      const Bernstein<Interval> s = piece.sigma();
+      const Bernstein<Interval> ks2 = Interval(K) * (s * s);
+      const Bernstein<Interval> n = (Interval(1) / (Interval(b) - Interval(a))) * piece.curvature_numerator().elevate(5);
+      return side == 0 ? ks2 - n : ks2 + n;
+    };
+    const NonnegativityResult r = prove_nonnegative(fi[side], exact_on, 0, 1, 30, interval_on);
     d.nodes += r.nodes;
     d.exact = d.exact || r.exact_fallback;
     if (!r.holds) { d.witness_t = r.witness_t; return d; }
@@ -85,9 +108,14 @@ CurvatureCertificate certify_curvature(const PHQuintic<double>& curve, double ka
     c.nodes += d.nodes;
     c.exact_fallback = c.exact_fallback || d.exact;
     if (d.holds) break;
-    // The witness proves |kappa(witness)| > upper, so upper is a lower bound of the maximum.
-    c.lower = std::max({c.lower, upper, abs_curvature_lower(curve, *d.witness_t)});
-    t_best = *d.witness_t;
+    // The witness proves |kappa(witness)| > upper, so upper is a lower bound of the maximum;
+    // the estimate missed a peak there, so refine around the witness.
+    const double w = *d.witness_t, reach = 1.0 / 128;
+    double t_local = w;
+    max_abs_curvature_estimate(curve, &t_local, std::max(0.0, w - reach), std::min(1.0, w + reach), 64);
+    const double at_local = abs_curvature_lower(curve, t_local), at_witness = abs_curvature_lower(curve, w);
+    t_best = at_local >= at_witness ? t_local : w;
+    c.lower = std::max({c.lower, upper, at_local, at_witness});
   }
   c.upper = upper;
   if (kappa_max >= c.upper) {

@@ -147,16 +147,16 @@ double rotation_index(const PHQuintic<double>& curve) {
   return static_cast<double>(change / std::acos(-1.0L));
 }
 
-double max_abs_curvature_estimate(const PHQuintic<double>& curve, double* argmax) {
-  const int n = 256;
+double max_abs_curvature_estimate(const PHQuintic<double>& curve, double* argmax, double from, double to, int n) {
+  const auto at = [&](int i) { return i == n ? to : from + (to - from) * i / n; };
   std::vector<double> k(n + 1);
-  for (int i = 0; i <= n; ++i) k[i] = std::abs(curve.curvature(double(i) / n));
+  for (int i = 0; i <= n; ++i) k[i] = std::abs(curve.curvature(at(i)));
   const auto top = std::max_element(k.begin(), k.end());
-  double best = *top, best_t = double(top - k.begin()) / n;
+  double best = *top, best_t = at(static_cast<int>(top - k.begin()));
   // Golden-section refinement around each local maximum of the samples.
   for (int i = 0; i <= n; ++i) {
     if ((i > 0 && k[i] < k[i - 1]) || (i < n && k[i] < k[i + 1])) continue;
-    double a = std::max(0.0, double(i - 1) / n), b = std::min(1.0, double(i + 1) / n);
+    double a = at(std::max(0, i - 1)), b = at(std::min(n, i + 1));
     const double g = 0.5 * (std::sqrt(5.0) - 1);
     for (int it = 0; it < 60; ++it) {
       const double c = b - g * (b - a), d = a + g * (b - a);

@@ -19,8 +19,9 @@ double bending_energy(const PHQuintic<double>& curve);
 // = (1/pi) times the change of arg w(t).
 double rotation_index(const PHQuintic<double>& curve);
 
-// max |kappa| estimated by dense sampling plus local refinement (not a certificate); its
-// parameter goes to *argmax when given.
-double max_abs_curvature_estimate(const PHQuintic<double>& curve, double* argmax = nullptr);
+// max |kappa| over [from, to] estimated by n + 1 samples plus golden-section refinement of each
+// local maximum (not a certificate); its parameter goes to *argmax when given.
+double max_abs_curvature_estimate(const PHQuintic<double>& curve, double* argmax = nullptr, double from = 0,
+                                  double to = 1, int n = 256);
 
 }  // namespace phplan

@@ -10,6 +10,9 @@ namespace {
 
 enum class Verdict { holds, fails, undecided };
 
+// How many halvings between re-derivations of a piece's enclosures (when that is offered).
+constexpr int kRederiveEvery = 5;
+
 // Signs of exact values in the form judge() reads from intervals.
 double lower(const Rational& x) { return x >= 0 ? 0.0 : -1.0; }
 double upper(const Rational& x) { return x < 0 ? -1.0 : 0.0; }
@@ -46,7 +49,7 @@ double binary64_witness(const Bernstein<Rational>& f_piece, double a, double b, 
 
 NonnegativityResult prove_nonnegative(const Bernstein<Interval>& f_interval,
                                       const std::function<Bernstein<Rational>(double, double)>& exact_on,
-                                      double a, double b, int max_depth) {
+                                      double a, double b, int max_depth, const IntervalOn& interval_on) {
   NonnegativityResult result;
   struct Piece { Bernstein<Interval> f; double a, b; int depth; };
   std::vector<Piece> stack{{f_interval, a, b, 0}};
@@ -60,9 +63,15 @@ NonnegativityResult prove_nonnegative(const Bernstein<Interval>& f_interval,
     if (v == Verdict::holds) continue;
     const double mid = 0.5 * (p.a + p.b);
     if (p.depth < max_depth && mid > p.a && mid < p.b) {
-      auto [left, right] = p.f.split(Interval(0.5));
-      stack.push_back({std::move(right), mid, p.b, p.depth + 1});
-      stack.push_back({std::move(left), p.a, mid, p.depth + 1});
+      const int depth = p.depth + 1;
+      if (interval_on && depth % kRederiveEvery == 0) {
+        stack.push_back({interval_on(mid, p.b), mid, p.b, depth});
+        stack.push_back({interval_on(p.a, mid), p.a, mid, depth});
+      } else {
+        auto [left, right] = p.f.split(Interval(0.5));
+        stack.push_back({std::move(right), mid, p.b, depth});
+        stack.push_back({std::move(left), p.a, mid, depth});
+      }
       continue;
     }
     // Intervals cannot decide this piece: decide it exactly.

@@ -21,9 +21,14 @@ struct NonnegativityResult {
 
 // f_interval encloses the coefficients of f on [a, b] (reparametrised to [0, 1]);
 // exact_on(a, b) returns f's exact coefficients on [a, b] and is called only when needed.
+// interval_on(a, b), when given, re-derives enclosures of f's coefficients on a small piece
+// from the underlying data: subdividing f's own coefficients keeps their absolute error, which
+// swamps f where it is small (near a tangency or where sigma nearly vanishes).
 // a and b are binary64 (dyadic) parameters.
+using IntervalOn = std::function<Bernstein<Interval>(double, double)>;
 NonnegativityResult prove_nonnegative(const Bernstein<Interval>& f_interval,
                                       const std::function<Bernstein<Rational>(double, double)>& exact_on,
-                                      double a = 0, double b = 1, int max_depth = 30);
+                                      double a = 0, double b = 1, int max_depth = 30,
+                                      const IntervalOn& interval_on = {});
 
 }  // namespace phplan
