@@ -110,11 +110,14 @@ double bending_energy(const PHQuintic<double>& curve) {
   for (std::size_t k = 0; k < poles.size(); ++k) {
     const Cl zk = poles[k].z;
     const int m = poles[k].multiplicity;
-    // Denominator without the k-th factor, as a polynomial in h = t - zk.
-    Poly den{Cl(lead * lead * lead)};
+    // Denominator without the k-th factor, as a series in h = t - zk (m terms suffice).
+    Poly den(m, Cl(0));
+    den[0] = Cl(lead * lead * lead);
     for (std::size_t j = 0; j < poles.size(); ++j) {
       if (j == k) continue;
-      for (int e = 0; e < poles[j].multiplicity; ++e) den = multiply(den, {zk - poles[j].z, Cl(1)});
+      const Cl c = zk - poles[j].z;
+      for (int e = 0; e < poles[j].multiplicity; ++e)
+        for (int i = m - 1; i >= 0; --i) den[i] = den[i] * c + (i > 0 ? den[i - 1] : Cl(0));
     }
     Poly num = taylor_shift(numerator, zk);
     num.resize(std::max<std::size_t>(num.size(), m), Cl(0));
@@ -126,11 +129,14 @@ double bending_energy(const PHQuintic<double>& curve) {
       for (int j = 1; j <= i; ++j) acc -= den[j] * g[i - j];
       g[i] = acc / den[0];
     }
-    const Cl h1 = Cl(1) - zk, h0 = -zk;
-    for (int i = 0; i < m; ++i) {
-      const int e = i - m + 1;  // antiderivative of h^(i-m) is h^e / e, or log h for e = 0
-      if (e == 0) total += g[i] * (std::log(h1) - std::log(h0));
-      else total += g[i] * (std::pow(h1, e) - std::pow(h0, e)) / static_cast<long double>(e);
+    // The antiderivative of h^(i-m) is h^e / e with e = i - m + 1 <= 0, or log h for e = 0.
+    const Cl h1 = Cl(1) - zk, h0 = -zk, r1 = Cl(1) / h1, r0 = Cl(1) / h0;
+    total += g[m - 1] * (std::log(h1) - std::log(h0));
+    Cl p1 = Cl(1), p0 = Cl(1);  // h1^e, h0^e for e = -1, -2, ...
+    for (int i = m - 2; i >= 0; --i) {
+      p1 *= r1;
+      p0 *= r0;
+      total += g[i] * (p1 - p0) / static_cast<long double>(i - m + 1);
     }
   }
   return static_cast<double>(total.real());
