@@ -40,7 +40,7 @@ std::vector<double> numbers(const std::string& text, std::size_t count, const st
 
 nlohmann::ordered_json xy(const Complex<double>& z) { return nlohmann::ordered_json::array({z.re, z.im}); }
 
-nlohmann::ordered_json hermite_json(const HermiteBranches& b) {
+nlohmann::ordered_json hermite_json(const HermiteBranches& b, const Complex<double>& target) {
   nlohmann::ordered_json out;
   out["branches"] = nlohmann::ordered_json::array();
   for (int k = 0; k < 4; ++k) {
@@ -50,6 +50,7 @@ nlohmann::ordered_json hermite_json(const HermiteBranches& b) {
     branch["bezier"] = nlohmann::ordered_json::array();
     for (const auto& p : c.convert<Rational>().control_points()) branch["bezier"].push_back(xy(convert<double>(p)));
     branch["length"] = c.convert<Rational>().arc_length().get_d();
+    branch["end_error"] = end_point_error(c, target);
     branch["bending_energy"] = b.bending_energy[k];
     branch["rotation_index"] = rotation_index(c);
     branch["max_abs_curvature"] = max_abs_curvature_estimate(c);
@@ -159,7 +160,7 @@ int main(int argc, char** argv) {
       data = pose_hermite({f[0], f[1], f[2] * deg}, {t[0], t[1], t[2] * deg}, c0 != 0 ? c0 : distance,
                           c5 != 0 ? c5 : distance);
     }
-    std::cout << hermite_json(hermite_branches(data)).dump(2) << "\n";
+    std::cout << hermite_json(hermite_branches(data), data.p5).dump(2) << "\n";
     return 0;
   } catch (const InputError& e) {
     std::cerr << "phplan: " << e.with_file() << "\n";
