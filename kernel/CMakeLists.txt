@@ -10,4 +10,4 @@ add_library(phplan_kernel STATIC
   separation_certificate.cpp
   paper_offset_test.cpp)
 target_include_directories(phplan_kernel PUBLIC ${CMAKE_SOURCE_DIR}/kernel ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(phplan_kernel PUBLIC CGAL::CGAL PkgConfig::GMPXX PkgConfig::MPFR)
+target_link_libraries(phplan_kernel PUBLIC CGAL::CGAL PkgConfig::GMPXX PkgConfig::MPFR quadmath)

@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace phplan {
@@ -19,12 +20,17 @@ struct CurvatureCertificate {
   double lower = 0, upper = 0;   // lower <= max_t |kappa(t)| <= upper
   double limit = 0;
   std::optional<double> witness_t;  // on failure: |kappa(witness_t)| > limit, proven
+  // When the violation is proven only at a rational parameter that no nearby binary64 shows
+  // (a region narrower than rounding), that parameter as "p/q"; witness_t is then its rounding.
+  std::optional<std::string> witness_exact;
+  bool cusp = false;             // w vanishes on [0, 1]: no curvature bound holds
   long nodes = 0;                // subdivision nodes visited (all phases)
   bool exact_fallback = false;   // exact rational arithmetic was needed to decide
 };
 
 // Decides max |kappa| <= kappa_max and encloses max |kappa| to a width of at most
-// tolerance * max(1, max |kappa|).
+// tolerance * max(1, max |kappa|). A curve whose w vanishes on [0, 1] (a cusp: zero speed) is
+// never certified; its upper bound is +infinity and witness_t the (rounded) cusp parameter.
 CurvatureCertificate certify_curvature(const PHQuintic<double>& curve, double kappa_max,
                                        double tolerance = 1e-9);
 
@@ -42,6 +48,7 @@ struct ClearanceCertificate {
   double required = 0;
   int nearest_zone = -1;         // index of the zone attaining `upper` (-1: no zones)
   std::optional<double> witness_t;  // on failure: dist(r(witness_t), zone) < required, proven
+  std::optional<std::string> witness_exact;  // as for CurvatureCertificate
   long nodes = 0;
   bool exact_fallback = false;
 };
@@ -67,7 +74,7 @@ SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQui
 // Decided exactly on the rational offsets. `crosses` false is the paper's "safe".
 struct OffsetCrossing {
   bool crosses = false;
-  int zone = -1;                 // first zone whose boundary an offset meets
+  int zone = -1;                 // the lowest-index zone whose boundary an offset meets
   int side = 0;                  // +1: r + d N, -1: r - d N
   std::optional<double> t;       // a parameter near which the offset meets the boundary
 };

@@ -27,6 +27,8 @@ using CI = Complex<Interval>;
 using IntervalKernel = CGAL::Simple_cartesian<Interval>;
 using ExactKernel = CGAL::Simple_cartesian<Rational>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Nodes spent separating the enclosure from the margin before the exact decision takes over.
+constexpr long kDecisionBudget = 2000;
 
 CI interval_point(const Complex<double>& z) { return {Interval(z.re), Interval(z.im)}; }
 
@@ -114,12 +116,17 @@ double axis_bound(const CurvePiece& piece, const CI& u, const Interval& feature_
 }
 
 double segment_lower(const CurvePiece& piece, const Segment& s) {
-  // Direction from the segment point nearest the piece's centre towards the centre.
+  // Two separating axes, each valid: the edge's normal (exact from the binary64 vertices, so it
+  // stays accurate however close the piece is), and the direction from the segment point
+  // nearest the piece's centre towards the centre (the one that matters near a vertex).
   const Complex<double> c = piece.centre(), e = s.b - s.a;
+  const CI a = interval_point(s.a), b = interval_point(s.b);
+  CI normal{Interval(-e.im), Interval(e.re)};
+  if (cross(e, c - s.a) < 0) normal = -normal;
+  const double along_normal = axis_bound(piece, normal, max_of(dot(a, normal), dot(b, normal)));
   const double len2 = norm2(e), lambda = len2 > 0 ? std::clamp(dot(c - s.a, e) / len2, 0.0, 1.0) : 0.0;
-  const Complex<double> foot = s.a + lambda * e;
-  const CI u = interval_point(c - foot);
-  return axis_bound(piece, u, max_of(dot(interval_point(s.a), u), dot(interval_point(s.b), u)));
+  const CI u = interval_point(c - (s.a + lambda * e));
+  return std::max(along_normal, axis_bound(piece, u, max_of(dot(a, u), dot(b, u))));
 }
 
 struct Evaluator {
@@ -195,12 +202,19 @@ struct ExactDecider {
     return {whole[0].restrict(Rational(a), Rational(b)), whole[1].restrict(Rational(a), Rational(b))};
   }
 
+  // The last failure's exact witness, when its binary64 rounding does not show it.
+  std::optional<std::string> witness_exact;
+
+  // Filtered proof that make(x, y) >= 0 on [a, b]: enclosures of the exact polynomial on
+  // each piece (exact restriction, then rounding outward), exact decision where they fail.
   template <class Make>
   NonnegativityResult prove(double a, double b, const Make& make) {
-    const auto exact_on = [&](double s, double t) { return make(on(s, t)); };
-    NonnegativityResult r = prove_nonnegative(make(on(a, b)).template convert<Interval>(), exact_on, a, b, 24);
+    const auto interval_on = [&](double s, double t) { return make(on(s, t)).template convert<Interval>(); };
+    NonnegativityResult r = prove_nonnegative(interval_on(a, b), [&] { return make(whole); }, a, b, interval_on);
     cert.nodes += r.nodes;
     cert.exact_fallback = true;
+    witness_exact.reset();
+    if (!r.holds && !r.witness_is_exact) witness_exact = r.witness_exact->get_str();
     return r;
   }
 
@@ -319,11 +333,34 @@ ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span
   if (required <= 0 || lb >= required) { cert.certified = true; return cert; }
   if (ub < required) { cert.witness_t = ub_t; return cert; }
 
-  // The enclosure straddles the margin: decide exactly, piece by piece and feature by feature.
-  std::vector<Node> pending = std::move(settled);
-  while (!open.empty()) { pending.push_back(open.top()); open.pop(); }
+  // The enclosure straddles the margin. Refine only the pieces whose lower bound is below it,
+  // until they all clear it, a point below it turns up, or the budget is spent; what is left
+  // is decided exactly, piece by piece and feature by feature.
+  std::vector<Node> pending, work = std::move(settled);
+  while (!open.empty()) { work.push_back(open.top()); open.pop(); }
+  for (long budget = kDecisionBudget; !work.empty();) {
+    Node n = std::move(work.back());
+    work.pop_back();
+    if (n.lower >= required) continue;
+    const double mid = 0.5 * (n.piece.a + n.piece.b);
+    if (budget-- <= 0 || !(mid > n.piece.a && mid < n.piece.b)) { pending.push_back(n); continue; }
+    ++cert.nodes;
+    auto [left, right] = n.piece.split();
+    evaluate(right.p[0], mid);
+    if (ub < required) {
+      cert.upper = ub;
+      cert.witness_t = ub_t;
+      return cert;
+    }
+    for (CurvePiece* c : {&left, &right}) work.push_back({std::max(n.lower, lower_of(*c)), *c});
+  }
+  if (pending.empty()) {
+    cert.certified = true;
+    cert.lower = std::max(cert.lower, required);
+    return cert;
+  }
   const auto xy = curve.convert<Rational>().coordinates();
-  ExactDecider exact{required, {xy[0], xy[1]}, cert};
+  ExactDecider exact{required, {xy[0], xy[1]}, cert, std::nullopt};
   bool undecided = false;
   for (const Node& n : pending) {
     if (n.lower >= required) continue;
@@ -339,6 +376,7 @@ ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span
       for (Outcome o : outcomes) {
         if (o == Outcome::fails) {
           cert.witness_t = witness;  // proves min clearance < required
+          cert.witness_exact = exact.witness_exact;
           cert.upper = std::min(cert.upper, required);
           return cert;
         }

@@ -1,6 +1,7 @@
 #include "certificates.h"
 #include "measures.h"
 #include "nonnegativity.h"
+#include "real_roots.h"
 
 #include <CGAL/FPU.h>
 
@@ -37,9 +38,23 @@ std::array<Complex<Interval>, 3> restricted_preimage(const PHQuintic<Interval>& 
 struct Decision {
   bool holds = false;
   std::optional<double> witness_t;
+  std::optional<std::string> witness_exact;  // set when witness_t only approximates it
   long nodes = 0;
   bool exact = false;
 };
+
+// A parameter in [0, 1] where w = u + iv vanishes (a common real root of u and v), if any.
+std::optional<double> cusp_parameter(const PHQuintic<double>& curve) {
+  const auto& w = curve.preimage();
+  const auto power = [](double a, double b, double c) {
+    return Bernstein<Rational>({Rational(a), Rational(b), Rational(c)}).to_power();
+  };
+  const RationalPolynomial g = gcd(power(w[0].re, w[1].re, w[2].re), power(w[0].im, w[1].im, w[2].im));
+  if (g.size() <= 1) return std::nullopt;  // no common root (or w identically zero: no curve)
+  const auto roots = isolate_roots(g, Rational(0), Rational(1), Rational(1, 1L << 52));
+  if (roots.empty()) return std::nullopt;
+  return Rational((roots[0].first + roots[0].second) / 2).get_d();
+}
 
 // Decides max |kappa| <= K on [0, 1].
 Decision decide(const PHQuintic<double>& curve, double K) {
@@ -48,10 +63,7 @@ Decision decide(const PHQuintic<double>& curve, double K) {
   const PHQuintic<Interval> ci = curve.convert<Interval>();
   const auto fi = bound_polynomials(ci, Interval(K));
   for (int side = 0; side < 2; ++side) {
-    const auto exact_on = [&](double a, double b) {
-      const PHQuintic<Rational> cr = curve.convert<Rational>();
-      return bound_polynomials(cr, Rational(K))[side].restrict(Rational(a), Rational(b));
-    };
+    const auto exact_whole = [&] { return bound_polynomials(curve.convert<Rational>(), Rational(K))[side]; };
     // On a piece [a, b], w restricted (degree 2) gives sigma and the numerator with errors
     // relative to their size there: n_piece = 2 Im(conj(w_p) dw_p/du) / (b - a).
     const auto interval_on = [&](double a, double b) {
@@ -62,10 +74,14 @@ Decision decide(const PHQuintic<double>& curve, double K) {
       const Bernstein<Interval> n = (Interval(1) / (Interval(b) - Interval(a))) * piece.curvature_numerator().elevate(5);
       return side == 0 ? ks2 - n : ks2 + n;
     };
-    const NonnegativityResult r = prove_nonnegative(fi[side], exact_on, 0, 1, 30, interval_on);
+    const NonnegativityResult r = prove_nonnegative(fi[side], exact_whole, 0, 1, interval_on);
     d.nodes += r.nodes;
     d.exact = d.exact || r.exact_fallback;
-    if (!r.holds) { d.witness_t = r.witness_t; return d; }
+    if (!r.holds) {
+      d.witness_t = r.witness_t;
+      if (!r.witness_is_exact) d.witness_exact = r.witness_exact->get_str();
+      return d;
+    }
   }
   d.holds = true;
   return d;
@@ -88,48 +104,47 @@ CurvatureDecision decide_curvature(const PHQuintic<double>& curve, double kappa_
 CurvatureCertificate certify_curvature(const PHQuintic<double>& curve, double kappa_max, double tolerance) {
   CurvatureCertificate c;
   c.limit = kappa_max;
-  // Bracket max |kappa|: a floating estimate, proven from below at its argument and from above
-  // by the decision at estimate + half the tolerance; a failed upper decision supplies a
-  // better argument.
   double t_best = 0;
   const double estimate = max_abs_curvature_estimate(curve, &t_best);
-  if (!std::isfinite(estimate)) {  // w vanishes: a cusp, unbounded curvature
-    c.lower = std::numeric_limits<double>::max();
+  if (const auto cusp = cusp_parameter(curve)) {
+    c.cusp = true;
+    c.lower = std::isfinite(estimate) ? abs_curvature_lower(curve, t_best) : 0.0;
     c.upper = std::numeric_limits<double>::infinity();
-    c.witness_t = t_best;
+    c.witness_t = *cusp;
     return c;
   }
+  // Bracket max |kappa|: a floating estimate, proven from below at its argument and from above
+  // by the decision at lower + half the tolerance; a failed decision proves a larger lower
+  // bound and points at the peak the estimate missed.
   c.lower = abs_curvature_lower(curve, t_best);
   double upper = 0;
   for (;;) {
-    const double half_width = 0.5 * tolerance * std::max(1.0, c.lower);
-    upper = c.lower + half_width;
+    upper = c.lower + 0.5 * tolerance * std::max(1.0, c.lower);
     const Decision d = decide(curve, upper);
     c.nodes += d.nodes;
     c.exact_fallback = c.exact_fallback || d.exact;
     if (d.holds) break;
-    // The witness proves |kappa(witness)| > upper, so upper is a lower bound of the maximum;
-    // the estimate missed a peak there, so refine around the witness.
     const double w = *d.witness_t, reach = 1.0 / 128;
     double t_local = w;
     max_abs_curvature_estimate(curve, &t_local, std::max(0.0, w - reach), std::min(1.0, w + reach), 64);
-    const double at_local = abs_curvature_lower(curve, t_local), at_witness = abs_curvature_lower(curve, w);
-    t_best = at_local >= at_witness ? t_local : w;
-    c.lower = std::max({c.lower, upper, at_local, at_witness});
+    c.lower = std::max({c.lower, upper, abs_curvature_lower(curve, t_local), abs_curvature_lower(curve, w)});
   }
   c.upper = upper;
   if (kappa_max >= c.upper) {
     c.certified = true;
-  } else if (kappa_max < c.lower) {
-    c.witness_t = t_best;
+    return c;
+  }
+  // Decide the bound as stated (exactly if need be); a failure brings a proven witness.
+  const Decision d = decide(curve, kappa_max);
+  c.nodes += d.nodes;
+  c.exact_fallback = c.exact_fallback || d.exact;
+  c.certified = d.holds;
+  if (d.holds) {
+    c.upper = kappa_max;
   } else {
-    // The bound lies inside the enclosure: decide it as stated (exactly if need be).
-    const Decision d = decide(curve, kappa_max);
-    c.nodes += d.nodes;
-    c.exact_fallback = c.exact_fallback || d.exact;
-    c.certified = d.holds;
-    if (d.holds) c.upper = kappa_max;
-    else { c.lower = kappa_max; c.witness_t = d.witness_t; }
+    c.lower = std::max(c.lower, kappa_max);
+    c.witness_t = d.witness_t;
+    c.witness_exact = d.witness_exact;
   }
   return c;
 }

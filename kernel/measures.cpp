@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <quadmath.h>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -11,7 +12,6 @@ namespace phplan {
 namespace {
 
 using Cl = std::complex<long double>;
-using Poly = std::vector<Cl>;  // power basis, lowest degree first
 
 // w(t) = a t^2 + b t + c in the power basis.
 struct PowerPreimage {
@@ -37,109 +37,166 @@ std::vector<Cl> preimage_roots(const PowerPreimage& p) {
   return {};
 }
 
-Poly multiply(const Poly& p, const Poly& q) {
-  Poly r(p.size() + q.size() - 1, Cl(0));
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t j = 0; j < q.size(); ++j) r[i + j] += p[i] * q[j];
-  return r;
-}
-
-// Coefficients of p(z + h) in powers of h.
-Poly taylor_shift(Poly p, Cl z) {
-  const std::size_t n = p.size();
-  for (std::size_t k = 0; k + 1 < n; ++k)
-    for (std::size_t i = n - 1; i > k; --i) p[i - 1] += z * p[i];
-  return p;
-}
-
 }  // namespace
 
-double parameter_at_arc_length(const PHQuintic<double>& curve, double s) {
-  const Bernstein<double> length = curve.arc_length_polynomial();
-  const Bernstein<double> speed = curve.sigma();
-  const double total = length[length.degree()];
-  if (!(s >= 0 && s <= total * (1 + 1e-15)))
-    throw std::invalid_argument("arc length outside [0, L]");
-  if (s <= 0) return 0;
-  if (s >= total) return 1;
-  double lo = 0, hi = 1, t = s / total;
+ArcLengthInverse::ArcLengthInverse(const PHQuintic<double>& curve) : speed_(curve.sigma()) {
+  const PHQuintic<Rational> exact = curve.convert<Rational>();
+  const std::vector<Rational> a = exact.arc_length_polynomial().to_power();
+  for (std::size_t i = 0; i < power_.size(); ++i) {
+    const double hi = a[i].get_d();
+    power_[i] = {hi, Rational(a[i] - Rational(hi)).get_d()};
+  }
+  length_ = exact.arc_length().get_d();
+}
+
+// Compensated Horner (error-free products by fma, sums by TwoSum), then the subtraction of s.
+ArcLengthInverse::DoubleDouble ArcLengthInverse::minus_s_at(double t, double s) const {
+  const auto two_sum = [](double a, double b, double& err) {
+    const double x = a + b, z = x - a;
+    err = (a - (x - z)) + (b - z);
+    return x;
+  };
+  DoubleDouble v = power_[5];
+  for (int i = 4; i >= 0; --i) {
+    const double p = v.hi * t, pe = std::fma(v.hi, t, -p) + v.lo * t;
+    double e;
+    const double hi = two_sum(p, power_[i].hi, e);
+    v = {hi, e + pe + power_[i].lo};
+  }
+  double e;
+  const double hi = two_sum(v.hi, -s, e);
+  return {hi, e + v.lo};
+}
+
+double ArcLengthInverse::operator()(double s) const {
+  if (!(s >= 0 && s <= length_ * (1 + 4e-16))) throw std::invalid_argument("arc length outside [0, L]");
+  const auto f = [&](double t) {
+    const DoubleDouble d = minus_s_at(t, s);
+    return d.hi + d.lo;
+  };
+  if (s == 0) return 0;
+  if (f(1) <= 0) return 1;
+  double lo = 0, hi = 1, t = s / length_;
   for (int it = 0; it < 200; ++it) {
-    const double f = length(t) - s;
-    if (f < 0) lo = t; else hi = t;
-    const double step = f / speed(t);
-    double next = t - step;
+    const double v = f(t);
+    if (v == 0) return t;
+    if (v < 0) lo = t; else hi = t;
+    double next = t - v / speed_(t);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket
-    if (std::abs(next - t) <= 1e-17 + 2e-16 * std::abs(t) || hi - lo <= 4e-16 * hi) return next;
+    if (next == t || std::nextafter(lo, 2.0) >= hi) return next;
     t = next;
   }
   return t;
 }
 
-double bending_energy(const PHQuintic<double>& curve) {
-  // E = integral_0^1 P(t) / sigma(t)^3 dt with P = (2 Im(conj(w) w'))^2 (degree 4) and
-  // sigma = w conj(w) = |a|^2 prod (t - z)(t - conj z) over the roots z of w. Partial fractions
-  // over the distinct poles, each integrated in closed form (Farouki, "Pythagorean-Hodograph
-  // Curves", ch. 17: the same decomposition, written over the roots of w).
-  const PowerPreimage pw = power_preimage(curve);
-  Poly numerator;
-  {
-    const std::vector<double> n = curve.curvature_numerator().to_power();
-    Poly q;
-    for (double c : n) q.emplace_back(c, 0.0L);
-    numerator = multiply(q, q);
+double parameter_at_arc_length(const PHQuintic<double>& curve, double s) { return ArcLengthInverse(curve)(s); }
+
+namespace {
+
+template <class F> std::complex<F> complex_log(const std::complex<F>& z) { return std::log(z); }
+template <> std::complex<__float128> complex_log(const std::complex<__float128>& z) {
+  return {logq(hypotq(z.real(), z.imag())), atan2q(z.imag(), z.real())};
+}
+
+// E = integral_0^1 P(t) / sigma(t)^3 dt, P = (2 Im(conj(w) w'))^2 (degree 4), sigma =
+// w conj(w) = |a|^2 prod (t - z)(t - conj z) over the roots z of w = a t^2 + b t + c: partial
+// fractions over the distinct poles, each term integrated in closed form (Farouki,
+// "Pythagorean-Hodograph Curves", ch. 17: the same decomposition over the roots of w). F is
+// the working precision; `approx` are the roots of w to long double, refined here.
+template <class F>
+double energy_by_partial_fractions(const PHQuintic<double>& curve, const std::vector<Cl>& approx) {
+  using C = std::complex<F>;
+  const auto& w = curve.preimage();
+  const C w0(F(w[0].re), F(w[0].im)), w1(F(w[1].re), F(w[1].im)), w2(F(w[2].re), F(w[2].im));
+  const C a = w0 - F(2) * w1 + w2, b = F(2) * (w1 - w0), c = w0;
+  // 2 Im(conj(w) w') = 2 (-Im(conj(a) b) t^2 + 2 Im(a conj(c)) t + Im(conj(c) b)).
+  const auto im_conj = [](const C& x, const C& y) { return (std::conj(x) * y).imag(); };
+  const std::vector<F> n{F(2) * im_conj(c, b), F(4) * im_conj(c, a), F(-2) * im_conj(a, b)};
+  std::vector<C> numerator(5, C(0));
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) numerator[i + j] += C(n[i] * n[j]);
+
+  std::vector<C> roots;
+  for (const Cl& z0 : approx) {
+    C z(F(z0.real()), F(z0.imag()));
+    for (int it = 0; it < 3; ++it) {  // Newton on w: quadratic convergence from long double
+      const C value = (a * z + b) * z + c, slope = F(2) * a * z + b;
+      if (slope == C(0)) break;
+      z -= value / slope;
+    }
+    roots.push_back(z);
   }
-  const std::vector<Cl> wr = preimage_roots(pw);
-  long double lead = std::norm(wr.size() == 2 ? pw.a : pw.b);  // |leading coeff of w|^2
-  if (wr.empty()) return 0;  // w constant: a straight line
-  // Poles of sigma^3, merged when they coincide to working precision.
-  struct Pole { Cl z; int multiplicity; };
+  const F lead = std::norm(roots.size() == 2 ? a : b);  // |leading coefficient of w|^2
+  struct Pole { C z; int multiplicity; };
   std::vector<Pole> poles;
-  const long double scale = 1 + std::abs(wr[0]) + (wr.size() > 1 ? std::abs(wr[1]) : 0.0L);
-  for (const Cl& r : wr)
-    for (const Cl& z : {r, std::conj(r)}) {
+  F scale = 1;
+  for (const C& r : roots) scale += F(std::sqrt(static_cast<long double>(std::norm(r))));
+  for (const C& r : roots)
+    for (const C& z : {r, std::conj(r)}) {
       auto it = std::find_if(poles.begin(), poles.end(),
-                             [&](const Pole& p) { return std::abs(p.z - z) <= 1e-9L * scale; });
+                             [&](const Pole& p) { return std::norm(p.z - z) <= F(1e-24) * scale * scale; });
       if (it != poles.end()) it->multiplicity += 3;
       else poles.push_back({z, 3});
     }
-  for (const Pole& p : poles)
-    if (std::abs(p.z.imag()) <= 1e-15L * scale && p.z.real() >= 0 && p.z.real() <= 1)
-      return std::numeric_limits<double>::infinity();  // w vanishes on [0, 1]: a cusp
 
-  Cl total(0);
+  C total(0);
   for (std::size_t k = 0; k < poles.size(); ++k) {
-    const Cl zk = poles[k].z;
+    const C zk = poles[k].z;
     const int m = poles[k].multiplicity;
     // Denominator without the k-th factor, as a series in h = t - zk (m terms suffice).
-    Poly den(m, Cl(0));
-    den[0] = Cl(lead * lead * lead);
+    std::vector<C> den(m, C(0));
+    den[0] = C(lead * lead * lead);
     for (std::size_t j = 0; j < poles.size(); ++j) {
       if (j == k) continue;
-      const Cl c = zk - poles[j].z;
+      const C d = zk - poles[j].z;
       for (int e = 0; e < poles[j].multiplicity; ++e)
-        for (int i = m - 1; i >= 0; --i) den[i] = den[i] * c + (i > 0 ? den[i - 1] : Cl(0));
+        for (int i = m - 1; i >= 0; --i) den[i] = den[i] * d + (i > 0 ? den[i - 1] : C(0));
     }
-    Poly num = taylor_shift(numerator, zk);
-    num.resize(std::max<std::size_t>(num.size(), m), Cl(0));
-    den.resize(std::max<std::size_t>(den.size(), m), Cl(0));
-    // Series g = num / den to order m - 1: then P / sigma^3 = sum_i g_i h^(i - m) + regular.
-    Poly g(m, Cl(0));
+    // Taylor coefficients of the numerator at zk.
+    std::vector<C> num = numerator;
+    for (std::size_t r = 0; r + 1 < num.size(); ++r)
+      for (std::size_t i = num.size() - 1; i > r; --i) num[i - 1] += zk * num[i];
+    num.resize(std::max<std::size_t>(num.size(), m), C(0));
+    // Series g = num / den to order m - 1: P / sigma^3 = sum_i g_i h^(i - m) + regular part.
+    std::vector<C> g(m, C(0));
     for (int i = 0; i < m; ++i) {
-      Cl acc = num[i];
+      C acc = num[i];
       for (int j = 1; j <= i; ++j) acc -= den[j] * g[i - j];
       g[i] = acc / den[0];
     }
-    // The antiderivative of h^(i-m) is h^e / e with e = i - m + 1 <= 0, or log h for e = 0.
-    const Cl h1 = Cl(1) - zk, h0 = -zk, r1 = Cl(1) / h1, r0 = Cl(1) / h0;
-    total += g[m - 1] * (std::log(h1) - std::log(h0));
-    Cl p1 = Cl(1), p0 = Cl(1);  // h1^e, h0^e for e = -1, -2, ...
+    // The antiderivative of h^(i-m) is h^e / e with e = i - m + 1 <= 0, or log h for e = 0;
+    // t - zk keeps a non-zero imaginary part on [0, 1], so the principal log is continuous.
+    const C h1 = C(1) - zk, h0 = -zk, r1 = C(1) / h1, r0 = C(1) / h0;
+    total += g[m - 1] * (complex_log(h1) - complex_log(h0));
+    C p1(1), p0(1);
     for (int i = m - 2; i >= 0; --i) {
       p1 *= r1;
       p0 *= r0;
-      total += g[i] * (p1 - p0) / static_cast<long double>(i - m + 1);
+      total += g[i] * (p1 - p0) / F(i - m + 1);
     }
   }
   return static_cast<double>(total.real());
+}
+
+}  // namespace
+
+double bending_energy(const PHQuintic<double>& curve) {
+  const std::vector<Cl> roots = preimage_roots(power_preimage(curve));
+  if (roots.empty()) return 0;  // w constant: a straight line
+  const long double scale = 1 + std::abs(roots[0]) + (roots.size() > 1 ? std::abs(roots[1]) : 0.0L);
+  for (const Cl& z : roots)
+    if (std::abs(z.imag()) <= 1e-15L * scale && z.real() >= 0 && z.real() <= 1)
+      return std::numeric_limits<double>::infinity();  // w vanishes on [0, 1]: a cusp
+  // Poles close to each other (a root of w near the real axis, or near-coincident roots) make
+  // the partial-fraction terms large and cancelling, the error growing about as closest^-2:
+  // below 1e-3 (relative) the long double result could lose 1e-13, so use binary128 there.
+  std::vector<Cl> poles;
+  for (const Cl& z : roots) { poles.push_back(z); poles.push_back(std::conj(z)); }
+  long double closest = INFINITY;
+  for (std::size_t i = 0; i < poles.size(); ++i)
+    for (std::size_t j = i + 1; j < poles.size(); ++j) closest = std::min(closest, std::abs(poles[i] - poles[j]));
+  if (closest < 1e-3L * scale) return energy_by_partial_fractions<__float128>(curve, roots);
+  return energy_by_partial_fractions<long double>(curve, roots);
 }
 
 double rotation_index(const PHQuintic<double>& curve) {

@@ -5,9 +5,27 @@
 
 #include "ph_quintic.h"
 
+#include <array>
+
 namespace phplan {
 
-// t(s): the parameter at arc length s in [0, L] (bracketed Newton; relative error <= 1e-14).
+// t(s): the parameter at arc length s in [0, L]. Bracketed Newton on s(t) - s, with s(t)
+// evaluated in double-double from its exact coefficients, so t is accurate to rounding even
+// where sigma is tiny and t(s) ill-conditioned. Build one per curve for repeated use; must run
+// in round-to-nearest mode.
+class ArcLengthInverse {
+ public:
+  explicit ArcLengthInverse(const PHQuintic<double>& curve);
+  double operator()(double s) const;  // throws std::invalid_argument outside [0, L]
+  double length() const { return length_; }  // L rounded to nearest
+
+ private:
+  struct DoubleDouble { double hi, lo; };
+  DoubleDouble minus_s_at(double t, double s) const;  // s(t) - s
+  std::array<DoubleDouble, 6> power_;  // s(t) in the power basis
+  Bernstein<double> speed_;
+  double length_;
+};
 double parameter_at_arc_length(const PHQuintic<double>& curve, double s);
 
 // Bending energy E = integral of kappa^2 ds = integral 4 Im(conj(w) w')^2 / sigma^3 dt, in

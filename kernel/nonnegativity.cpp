@@ -3,54 +3,53 @@
 #include "real_roots.h"
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace phplan {
 namespace {
 
-enum class Verdict { holds, fails, undecided };
-
+// Interval subdivision gives up on a piece at this depth, or on every piece once this many
+// nodes were visited (a polynomial that vanishes identically, or nearly, on a long stretch).
+constexpr int kMaxDepth = 24;
+constexpr long kNodeBudget = 4000;
 // How many halvings between re-derivations of a piece's enclosures (when that is offered).
 constexpr int kRederiveEvery = 5;
 
-// Signs of exact values in the form judge() reads from intervals.
-double lower(const Rational& x) { return x >= 0 ? 0.0 : -1.0; }
-double upper(const Rational& x) { return x < 0 ? -1.0 : 0.0; }
+enum class Verdict { holds, fails, undecided };
 
 // What the coefficients say about one piece: all >= 0 proves it; an end value < 0 disproves it.
-template <class T>
-Verdict judge(const Bernstein<T>& f, double a, double b, std::optional<double>& witness) {
+Verdict judge(const Bernstein<Interval>& f, double a, double b, std::optional<double>& witness) {
   const int n = f.degree();
-  if (upper(f[0]) < 0) { witness = a; return Verdict::fails; }
-  if (upper(f[n]) < 0) { witness = b; return Verdict::fails; }
+  if (f[0].sup() < 0) { witness = a; return Verdict::fails; }
+  if (f[n].sup() < 0) { witness = b; return Verdict::fails; }
   for (int i = 0; i <= n; ++i)
-    if (!(lower(f[i]) >= 0)) return Verdict::undecided;
+    if (!(f[i].inf() >= 0)) return Verdict::undecided;
   return Verdict::holds;
 }
 
-// A binary64 parameter near the piece parameter t in [0, 1] of [a, b] where f is still
-// negative, if the negative region holds one; otherwise the nearest binary64.
-double binary64_witness(const Bernstein<Rational>& f_piece, double a, double b, const Rational& t) {
-  const Rational tau = Rational(a) + t * (Rational(b) - Rational(a));
+// A binary64 parameter in [a, b] near tau where f is still negative, if one of the nearest
+// few is; otherwise the nearest binary64.
+std::pair<double, bool> binary64_witness(const RationalPolynomial& f, double a, double b, const Rational& tau) {
   const double nearest = tau.get_d();
   double below = nearest, above = nearest;
   for (int k = 0; k < 4; ++k) {
-    for (double x : {below, above}) {
-      if (x < a || x > b) continue;
-      if (f_piece(Rational((Rational(x) - Rational(a)) / (Rational(b) - Rational(a)))) < 0) return x;
-    }
+    for (double x : {below, above})
+      if (x >= a && x <= b && evaluate(f, Rational(x)) < 0) return {x, true};
     below = std::nextafter(below, -1.0);
     above = std::nextafter(above, 2.0);
   }
-  return tau.get_d();
+  return {std::min(b, std::max(a, nearest)), false};
 }
 
 }  // namespace
 
 NonnegativityResult prove_nonnegative(const Bernstein<Interval>& f_interval,
-                                      const std::function<Bernstein<Rational>(double, double)>& exact_on,
-                                      double a, double b, int max_depth, const IntervalOn& interval_on) {
+                                      const std::function<Bernstein<Rational>()>& exact_whole, double a,
+                                      double b, const IntervalOn& interval_on) {
   NonnegativityResult result;
+  std::unique_ptr<RationalPolynomial> exact_power;
+  std::unique_ptr<ExactSignDecider> decider;
   struct Piece { Bernstein<Interval> f; double a, b; int depth; };
   std::vector<Piece> stack{{f_interval, a, b, 0}};
   while (!stack.empty()) {
@@ -59,10 +58,15 @@ NonnegativityResult prove_nonnegative(const Bernstein<Interval>& f_interval,
     ++result.nodes;
     std::optional<double> witness;
     const Verdict v = judge(p.f, p.a, p.b, witness);
-    if (v == Verdict::fails) { result.witness_t = witness; return result; }
+    if (v == Verdict::fails) {
+      result.witness_t = witness;
+      result.witness_exact = Rational(*witness);
+      result.witness_is_exact = true;
+      return result;
+    }
     if (v == Verdict::holds) continue;
     const double mid = 0.5 * (p.a + p.b);
-    if (p.depth < max_depth && mid > p.a && mid < p.b) {
+    if (p.depth < kMaxDepth && result.nodes < kNodeBudget && mid > p.a && mid < p.b) {
       const int depth = p.depth + 1;
       if (interval_on && depth % kRederiveEvery == 0) {
         stack.push_back({interval_on(mid, p.b), mid, p.b, depth});
@@ -76,12 +80,15 @@ NonnegativityResult prove_nonnegative(const Bernstein<Interval>& f_interval,
     }
     // Intervals cannot decide this piece: decide it exactly.
     result.exact_fallback = true;
-    const Bernstein<Rational> exact = exact_on(p.a, p.b);
-    const Verdict e = judge(exact, p.a, p.b, witness);
-    if (e == Verdict::fails) { result.witness_t = witness; return result; }
-    if (e == Verdict::holds) continue;
-    if (const auto t = find_negative_point(exact.to_power(), Rational(0), Rational(1))) {
-      result.witness_t = binary64_witness(exact, p.a, p.b, *t);
+    if (!decider) {
+      exact_power = std::make_unique<RationalPolynomial>(trimmed(exact_whole().to_power()));
+      decider = std::make_unique<ExactSignDecider>(*exact_power);
+    }
+    if (const auto t = decider->negative_point(Rational(p.a), Rational(p.b))) {
+      const auto [x, is_exact] = binary64_witness(*exact_power, p.a, p.b, *t);
+      result.witness_t = x;
+      result.witness_exact = *t;
+      result.witness_is_exact = is_exact;
       return result;
     }
   }

@@ -34,15 +34,6 @@ Poly monic(Poly p) {
   return p;
 }
 
-Poly gcd(Poly a, Poly b) {
-  while (!b.empty()) {
-    Poly r = divide(a, b).second;
-    a = std::move(b);
-    b = std::move(r);
-  }
-  return a.empty() ? a : monic(a);
-}
-
 Poly multiply(const Poly& p, const Poly& q) {
   if (p.empty() || q.empty()) return {};
   Poly r(p.size() + q.size() - 1, Rational(0));
@@ -80,6 +71,17 @@ int sign_changes(const std::vector<Poly>& seq, const Rational& t) {
 }
 
 }  // namespace
+
+Poly gcd(Poly a, Poly b) {
+  a = trimmed(std::move(a));
+  b = trimmed(std::move(b));
+  while (!b.empty()) {
+    Poly r = divide(a, b).second;
+    a = std::move(b);
+    b = std::move(r);
+  }
+  return a.empty() ? a : monic(a);
+}
 
 Poly trimmed(Poly p) {
   while (!p.empty() && p.back() == 0) p.pop_back();
@@ -119,12 +121,12 @@ int count_distinct_roots(const Poly& p, const Rational& a, const Rational& b) {
   return sign_changes(seq, a) - sign_changes(seq, b);
 }
 
-std::vector<std::pair<Rational, Rational>> isolate_roots(const Poly& p0, const Rational& a, const Rational& b,
-                                                         const Rational& max_width) {
-  const Poly p = trimmed(p0);
+namespace {
+
+std::vector<std::pair<Rational, Rational>> isolate_with(const Poly& p, const std::vector<Poly>& seq, const Rational& a,
+                                                        const Rational& b, const Rational& max_width) {
   std::vector<std::pair<Rational, Rational>> out;
   if (p.size() <= 1) return out;
-  const std::vector<Poly> seq = sturm_sequence(p);
   if (evaluate(p, a) == 0) out.push_back({a, a});
   // Bisect (lo, hi] while it holds roots; (lo, hi] with one root and small width is isolated.
   struct Piece { Rational lo, hi; int roots; };
@@ -146,34 +148,62 @@ std::vector<std::pair<Rational, Rational>> isolate_roots(const Poly& p0, const R
   return out;
 }
 
-std::optional<Rational> find_negative_point(const Poly& f0, const Rational& a, const Rational& b) {
-  const Poly f = trimmed(f0);
-  if (f.empty()) return std::nullopt;
+}  // namespace
+
+std::vector<std::pair<Rational, Rational>> isolate_roots(const Poly& p0, const Rational& a, const Rational& b,
+                                                         const Rational& max_width) {
+  const Poly p = trimmed(p0);
+  if (p.size() <= 1) return {};
+  return isolate_with(p, sturm_sequence(p), a, b, max_width);
+}
+
+ExactSignDecider::ExactSignDecider(Poly f) : f_(trimmed(std::move(f))) {
+  if (f_.empty()) return;
+  odd_ = odd_multiplicity_part(f_);
+  if (odd_.size() > 1) sturm_ = sturm_sequence(odd_);
+}
+
+std::optional<Rational> ExactSignDecider::negative_point(const Rational& a, const Rational& b) const {
+  if (f_.empty()) return std::nullopt;
   for (const Rational& t : {a, b, Rational((a + b) / 2)})
-    if (evaluate(f, t) < 0) return t;
-  const Poly odd = odd_multiplicity_part(f);
+    if (evaluate(f_, t) < 0) return t;
   // f changes sign only at the roots of `odd`; between them its sign is constant apart from
-  // zeros of even multiplicity. Sample each cell at points that are no roots of f.
+  // zeros of even multiplicity.
+  if (sturm_.empty() || sign_changes(sturm_, a) == sign_changes(sturm_, b)) {
+    // One sign on [a, b] up to isolated zeros, and f(a), f(b), f(mid) >= 0: it is >= 0 unless
+    // it vanishes at every sample, which a non-zero polynomial cannot do at 64 points.
+    for (int k = 1; k < 64; ++k) {
+      const Rational t = a + (b - a) * Rational(k, 64);
+      const Rational v = evaluate(f_, t);
+      if (v < 0) return t;
+      if (v > 0) return std::nullopt;
+    }
+    return std::nullopt;
+  }
+  // Sample each cell between isolating intervals at points that are no roots of f.
   std::vector<Rational> cuts{a};
-  for (const auto& [lo, hi] : isolate_roots(odd, a, b, (b - a) / 1024)) {
+  for (const auto& [lo, hi] : isolate_with(odd_, sturm_, a, b, (b - a) / 1024)) {
     cuts.push_back(lo);
     cuts.push_back(hi);
   }
   cuts.push_back(b);
   for (const Rational& t : cuts)  // a cut shared by two isolating intervals lies between roots
-    if (evaluate(f, t) < 0) return t;
+    if (evaluate(f_, t) < 0) return t;
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     if (cuts[i] == cuts[i + 1]) continue;
-    // A cell holds no root of `odd` inside; f's sign there is that of any non-root point.
-    Rational lo = cuts[i], hi = cuts[i + 1];
+    const Rational lo = cuts[i], hi = cuts[i + 1];
     for (int k = 0; k < 64; ++k) {
       const Rational t = lo + (hi - lo) * Rational(k + 1, k + 2);
-      const Rational v = evaluate(f, t);
+      const Rational v = evaluate(f_, t);
       if (v < 0) return t;
       if (v > 0) break;
     }
   }
   return std::nullopt;
+}
+
+std::optional<Rational> find_negative_point(const Poly& f, const Rational& a, const Rational& b) {
+  return ExactSignDecider(f).negative_point(a, b);
 }
 
 }  // namespace phplan

@@ -29,8 +29,22 @@ int count_distinct_roots(const RationalPolynomial& p, const Rational& a, const R
 std::vector<std::pair<Rational, Rational>> isolate_roots(const RationalPolynomial& p, const Rational& a,
                                                          const Rational& b, const Rational& max_width);
 
-// Decides f >= 0 on all of [a, b] exactly: nullopt if it holds, otherwise a rational point of
-// [a, b] where f < 0.
+RationalPolynomial gcd(RationalPolynomial a, RationalPolynomial b);  // monic (empty if both are zero)
+
+// Decides f >= 0 on sub-intervals of the real line exactly. The square-free part of odd
+// multiplicity (where f changes sign) and its Sturm sequence are built once, so each query
+// costs only sign counts at the interval's ends.
+class ExactSignDecider {
+ public:
+  explicit ExactSignDecider(RationalPolynomial f);
+  // nullopt if f >= 0 on all of [a, b], otherwise a rational point of [a, b] where f < 0.
+  std::optional<Rational> negative_point(const Rational& a, const Rational& b) const;
+
+ private:
+  RationalPolynomial f_, odd_;
+  std::vector<RationalPolynomial> sturm_;
+};
+
 std::optional<Rational> find_negative_point(const RationalPolynomial& f, const Rational& a, const Rational& b);
 
 }  // namespace phplan

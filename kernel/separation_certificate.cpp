@@ -11,19 +11,28 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <vector>
 
 namespace phplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Nodes spent separating the enclosure from the margin before giving up as undecided.
+constexpr long kDecisionBudget = 20000;
+
+// The arc-length inverse is built (and evaluated) in round-to-nearest mode.
+ArcLengthInverse nearest_mode(const PHQuintic<double>& c) {
+  CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+  return ArcLengthInverse(c);
+}
 
 struct Path {
   std::array<Bernstein<Interval>, 2> xy;  // exact control points, enclosed
   Bernstein<Interval> length;             // s(t)
   PHQuintic<Interval> interval_curve;
-  const PHQuintic<double>* curve;
+  ArcLengthInverse inverse;
 
-  explicit Path(const PHQuintic<double>& c) : interval_curve(c.convert<Interval>()), curve(&c) {
+  explicit Path(const PHQuintic<double>& c) : interval_curve(c.convert<Interval>()), inverse(nearest_mode(c)) {
     const auto exact = c.convert<Rational>();
     const auto xyq = exact.coordinates();
     xy = {xyq[0].convert<Interval>(), xyq[1].convert<Interval>()};
@@ -35,8 +44,7 @@ struct Path {
     double t;
     {
       CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-      const double total = curve->arc_length();
-      t = s <= 0 ? 0.0 : s >= total ? 1.0 : parameter_at_arc_length(*curve, s);
+      t = s <= 0 ? 0.0 : s >= inverse.length() ? 1.0 : inverse(s);
     }
     for (int k = 0; k < 64; ++k) {
       const Interval v = length(Interval(t));
@@ -66,6 +74,12 @@ struct Path {
   // Box enclosing the positions over times [s0, s1].
   std::array<double, 4> box_over(double s0, double s1) const {
     return box(parameter_bound(s0, true), parameter_bound(s1, false));
+  }
+  // An upper bound of |kappa| over times [s0, s1] (interval evaluation on the t-range; it is
+  // local, unlike the curve's maximum).
+  double curvature_bound_over(double s0, double s1) const {
+    const Interval t(parameter_bound(s0, true), parameter_bound(s1, false));
+    return CGAL::abs(interval_curve.curvature(t)).sup();
   }
 };
 
@@ -124,7 +138,8 @@ SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQui
     const auto [xa, ta] = pa.state_at(sm);
     const auto [xb, tb] = pb.state_at(sm);
     const Complex<Interval> d = xa - xb, dd = ta - tb;
-    const Interval slack = half * half / 2 * Interval(kappa_bound);
+    const double local = pa.curvature_bound_over(s0, s1) + pb.curvature_bound_over(s0, s1);
+    const Interval slack = half * half / 2 * Interval(std::isfinite(local) ? std::min(local, kappa_bound) : kappa_bound);
     const double taylor = (Interval(origin_segment_lower(d - half * dd, d + half * dd)) - slack).inf();
     return std::max({0.0, boxes, taylor});
   };
@@ -132,26 +147,49 @@ SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQui
   evaluate(0);
   evaluate(horizon);
   std::priority_queue<Node> open;
+  std::vector<Node> settled;  // pieces that need no refinement for the enclosure
   open.push({lower_of(0, horizon), 0, horizon});
-  double settled = kInf;
   while (!open.empty()) {
     const Node n = open.top();
     if (n.lower >= ub - tolerance) break;
     open.pop();
     ++cert.nodes;
     const double mid = 0.5 * (n.s0 + n.s1);
-    if (!(mid > n.s0 && mid < n.s1)) { settled = std::min(settled, n.lower); continue; }
+    if (!(mid > n.s0 && mid < n.s1)) { settled.push_back(n); continue; }
     evaluate(mid);
     for (const auto& [s0, s1] : {std::pair{n.s0, mid}, std::pair{mid, n.s1}}) {
-      const double lb = std::max(n.lower, lower_of(s0, s1));
-      if (lb >= ub - tolerance) settled = std::min(settled, lb);
-      else open.push({lb, s0, s1});
+      const Node child{std::max(n.lower, lower_of(s0, s1)), s0, s1};
+      if (child.lower >= ub - tolerance) settled.push_back(child);
+      else open.push(child);
     }
   }
-  cert.lower = std::min({ub, settled, open.empty() ? kInf : open.top().lower});
+  while (!open.empty()) { settled.push_back(open.top()); open.pop(); }
+  cert.lower = ub;
+  for (const Node& n : settled) cert.lower = std::min(cert.lower, n.lower);
   cert.upper = ub;
-  if (required <= 0 || cert.lower >= required) cert.certified = true;
-  else if (ub < required) cert.witness_s = ub_s;
+  if (required <= 0 || cert.lower >= required) {
+    cert.certified = true;
+    return cert;
+  }
+  // The enclosure straddles the margin: refine the pieces below it until each clears it or a
+  // closer instant turns up. Separation met with exact equality stays undecided (no witness).
+  for (long budget = kDecisionBudget; !settled.empty() && ub >= required;) {
+    const Node n = settled.back();
+    settled.pop_back();
+    if (n.lower >= required) continue;
+    const double mid = 0.5 * (n.s0 + n.s1);
+    if (budget-- <= 0 || !(mid > n.s0 && mid < n.s1)) return cert;
+    ++cert.nodes;
+    evaluate(mid);
+    for (const auto& [s0, s1] : {std::pair{n.s0, mid}, std::pair{mid, n.s1}})
+      settled.push_back({std::max(n.lower, lower_of(s0, s1)), s0, s1});
+  }
+  cert.upper = ub;
+  if (ub < required) cert.witness_s = ub_s;
+  else {
+    cert.certified = true;
+    cert.lower = std::max(cert.lower, required);
+  }
   return cert;
 }
 

@@ -135,7 +135,11 @@ Mp adaptive(const std::function<Mp(const Mp&)>& f, const Mp& a, const Mp& b, con
   const Mp m = (a + b) / Mp(2);
   const Mp left = gauss(f, a, m), right = gauss(f, m, b);
   const Mp both = left + right;
-  if (depth >= 60 || abs(both - whole) <= tol) return both;
+  if (both.is_nan() || both.is_inf()) return both;
+  // Converged to the requested tolerance, or to the rounding floor of the sums themselves
+  // (1e-48 relative, far above 2^-192 noise), or out of depth.
+  const Mp diff = abs(both - whole);
+  if (depth >= 48 || diff <= tol || diff <= Mp(1e-48) * (abs(left) + abs(right))) return both;
   const Mp half = tol / Mp(2);
   return adaptive(f, a, m, left, half, depth + 1) + adaptive(f, m, b, right, half, depth + 1);
 }
@@ -166,7 +170,7 @@ void golden(const std::function<Mp(const Mp&)>& fm, Mp a, Mp b, const Mp& stop, 
   Mp fc = fm(c), fd = fm(d);
   consider(c, fc);
   consider(d, fd);
-  for (int it = 0; it < 400 && (b - a) > stop; ++it) {
+  for (int it = 0; it < 600 && (b - a) > stop; ++it) {
     if (fc < fd) {
       b = d; d = c; fd = fc;
       c = b - invphi * (b - a);
@@ -433,7 +437,7 @@ Extremum minimize_on_grid(const std::vector<double>& grid, const std::function<d
     if (val < res.value) { res.value = val; res.where = x; }
   };
   consider(Mp(grid[n - 1]));
-  const Mp stop = Mp(1e-28) * max(Mp(1), Mp(grid[n - 1] - grid[0]));
+  const Mp stop = Mp(1e-45) * max(Mp(1), Mp(grid[n - 1] - grid[0]));
   for (std::size_t i : cand) {
     consider(Mp(grid[i]));
     const std::size_t lo = i == 0 ? 0 : i - 1, hi = std::min(i + 1, n - 1);

@@ -18,12 +18,14 @@
 //  * Extrema (max |kappa|, min clearance, min separation) are located on a dense grid evaluated
 //    in binary64 (location only), then every sampled local extremum within a Lipschitz-type
 //    margin of the best sample is refined in MPFR by golden-section search down to a bracket of
-//    1e-28 (relative to the domain). At a smooth interior extremum the value error is
-//    f''/2 * (1e-28)^2 ~ 1e-56; at a V-shaped minimum (a curve crossing a zone boundary) it
-//    is <= |f'| * 1e-28 ~ 1e-27. Endpoint extrema are evaluated exactly at t = 0, 1.
-//  * Hence kValueTol = 1e-20 (absolute + relative) is a safe upper bound on the oracle's own
-//    error in every quantity reported, and is still 10^8 times below the 1e-12 relative gaps
-//    the near-tangent tests use, and below the binary64 resolution of any result.
+//    1e-45 (relative to the domain). At a smooth interior extremum the value error is
+//    f''/2 * (1e-45)^2, below the ~1e-56 rounding floor; at a V-shaped minimum (a curve
+//    crossing a zone boundary) it is <= |f'| * 1e-45, i.e. < 1e-41 for |f'| < 1e4. Endpoint
+//    extrema are evaluated exactly at t = 0, 1.
+//  * Hence kValueTol = 1e-38 (absolute + relative) is a safe upper bound on the oracle's own
+//    error in every quantity reported. It is far below the 1e-12 gaps of the near-tangent tests
+//    and even below the gap between a value and its nearest binary64 (>= ~1e-17 relative unless
+//    the value is that double to 21 digits), so the "nearest double" bounds are decided too.
 //  * The residual risk is a missed extremum narrower than the grid spacing; grids are refined
 //    around every sampled minimum of sigma (where kappa and offsets vary fastest), and a missed
 //    extremum would show up as an enclosure whose *lower* end exceeds the oracle value, so it
@@ -47,7 +49,7 @@ namespace phplan::oracle {
 
 inline constexpr mpfr_prec_t kPrec = 192;
 // Upper bound on the oracle's own error in any reported value (absolute and relative; see above).
-inline constexpr double kValueTol = 1e-20;
+inline constexpr double kValueTol = 1e-38;
 
 // Small RAII wrapper over one mpfr_t at kPrec bits, rounding to nearest.
 class Mp {

@@ -2,6 +2,7 @@
 // failure log that prints complete reproducers (seed, index, exact curve data as %.17g and hex).
 #pragma once
 
+#include "certificates.h"
 #include "mp_oracle.h"
 
 #include <gtest/gtest.h>
@@ -12,11 +13,20 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <type_traits>
 
 namespace phplan::oracle::testing {
 
@@ -34,6 +44,11 @@ inline int curve_count(int fallback = 1000) {
 inline int scaled_count(int base) {
   const long n = static_cast<long>(base) * curve_count() / 1000;
   return static_cast<int>(std::max(1L, n));
+}
+// The share `weight` of a certificate family's curve_count() given to one of its sub-families
+// (the weights of a family sum to 1, so each certificate family sees curve_count() curves).
+inline int family_count(double weight) {
+  return std::max(1, static_cast<int>(std::lround(weight * curve_count())));
 }
 // Base seed: PHPLAN_ORACLE_SEED (default fixed) XOR a per-test constant.
 inline std::uint64_t base_seed(std::uint64_t test_id) {
@@ -117,6 +132,159 @@ class FailureLog {
   std::chrono::steady_clock::time_point start_;
 };
 
+// ---- running a kernel call in a child process with a time limit ----------------------------
+// A non-terminating or crashing kernel call must not take the whole suite down: each guarded
+// call runs in a forked child that sends its (trivially copyable) result back through a pipe.
+// Per-call limit: PHPLAN_ORACLE_CALL_TIMEOUT seconds (default 10; every correct answer in these
+// families takes well under a second, so a timeout is reported as a failure: the call either
+// does not terminate or is pathologically slow on that input).
+template <class R>
+struct Guarded {
+  enum Status { kOk, kException, kTimeout, kCrash } status = kOk;
+  R value{};
+  std::string error;
+  bool ok() const { return status == kOk; }
+  std::string describe() const {
+    switch (status) {
+      case kOk: return "ok";
+      case kException: return "exception: " + error;
+      case kTimeout: return "timeout: " + error;
+      default: return "crash: " + error;
+    }
+  }
+};
+
+inline double call_timeout(double fallback = 10) {
+  if (const char* e = std::getenv("PHPLAN_ORACLE_CALL_TIMEOUT")) {
+    const double v = std::strtod(e, nullptr);
+    if (v > 0) return v;
+  }
+  return fallback;
+}
+
+// Results cross the pipe as bytes: trivially copyable ones as they are, certificates with a
+// string member field by field.
+template <class R>
+std::string encode(const R& r) {
+  static_assert(std::is_trivially_copyable_v<R>, "result must be trivially copyable or have an encode overload");
+  return std::string(reinterpret_cast<const char*>(&r), sizeof r);
+}
+template <class R>
+bool decode(const std::string& bytes, R& r) {
+  if (bytes.size() != sizeof(R)) return false;
+  std::memcpy(&r, bytes.data(), sizeof(R));
+  return true;
+}
+// The fields every certificate shares, through a trivially copyable mirror, then the string.
+struct CertificateMirror {
+  bool certified;
+  double lower, upper;
+  std::optional<double> witness_t;
+  long nodes;
+  bool exact_fallback;
+};
+template <class Cert>
+std::string encode_with_exact_witness(const Cert& c) {
+  const CertificateMirror m{c.certified, c.lower, c.upper, c.witness_t, c.nodes, c.exact_fallback};
+  return std::string(reinterpret_cast<const char*>(&m), sizeof m) + c.witness_exact.value_or("");
+}
+template <class Cert>
+bool decode_with_exact_witness(const std::string& bytes, Cert& c) {
+  CertificateMirror m;
+  if (bytes.size() < sizeof m) return false;
+  std::memcpy(&m, bytes.data(), sizeof m);
+  c.certified = m.certified;
+  c.lower = m.lower;
+  c.upper = m.upper;
+  c.witness_t = m.witness_t;
+  c.nodes = m.nodes;
+  c.exact_fallback = m.exact_fallback;
+  if (bytes.size() > sizeof m) c.witness_exact = bytes.substr(sizeof m);
+  return true;
+}
+// The fields not in the mirror (limit, required, nearest_zone, cusp) travel separately.
+inline std::string encode(const CurvatureCertificate& c) {
+  return encode_with_exact_witness(c) + std::string(reinterpret_cast<const char*>(&c.limit), sizeof c.limit) +
+         std::string(1, c.cusp ? 1 : 0);
+}
+inline bool decode(const std::string& bytes, CurvatureCertificate& c) {
+  if (bytes.size() < sizeof(double) + 1) return false;
+  const std::size_t tail = sizeof(double) + 1;
+  std::memcpy(&c.limit, bytes.data() + bytes.size() - tail, sizeof(double));
+  c.cusp = bytes.back() != 0;
+  return decode_with_exact_witness(bytes.substr(0, bytes.size() - tail), c);
+}
+inline std::string encode(const ClearanceCertificate& c) {
+  return encode_with_exact_witness(c) + std::string(reinterpret_cast<const char*>(&c.required), sizeof c.required) +
+         std::string(reinterpret_cast<const char*>(&c.nearest_zone), sizeof c.nearest_zone);
+}
+inline bool decode(const std::string& bytes, ClearanceCertificate& c) {
+  const std::size_t tail = sizeof(double) + sizeof(int);
+  if (bytes.size() < tail) return false;
+  std::memcpy(&c.required, bytes.data() + bytes.size() - tail, sizeof(double));
+  std::memcpy(&c.nearest_zone, bytes.data() + bytes.size() - sizeof(int), sizeof(int));
+  return decode_with_exact_witness(bytes.substr(0, bytes.size() - tail), c);
+}
+
+template <class R, class F>
+Guarded<R> call_guarded(F&& f, double seconds = call_timeout()) {
+  Guarded<R> out;
+  int fds[2];
+  if (pipe(fds) != 0) { out.status = Guarded<R>::kCrash; out.error = "pipe failed"; return out; }
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = fork();
+  if (pid < 0) { out.status = Guarded<R>::kCrash; out.error = "fork failed"; return out; }
+  if (pid == 0) {
+    close(fds[0]);
+    std::string buf;
+    char tag = 0;
+    R r{};
+    try { r = f(); tag = 1; } catch (const std::exception& e) { tag = 2; buf = e.what(); } catch (...) { tag = 2; buf = "non-std exception"; }
+    std::string msg(1, tag);
+    if (tag == 1) msg += encode(r);
+    else msg += buf;
+    std::size_t off = 0;
+    while (off < msg.size()) {
+      const ssize_t k = write(fds[1], msg.data() + off, msg.size() - off);
+      if (k <= 0) break;
+      off += static_cast<std::size_t>(k);
+    }
+    close(fds[1]);
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string data;
+  const auto t0 = std::chrono::steady_clock::now();
+  bool timed_out = false;
+  for (;;) {
+    const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (left <= 0) { timed_out = true; break; }
+    pollfd p{fds[0], POLLIN, 0};
+    const int pr = poll(&p, 1, static_cast<int>(std::min(left * 1000 + 1, 1e9)));
+    if (pr < 0) { if (errno == EINTR) continue; break; }
+    if (pr == 0) continue;
+    char chunk[4096];
+    const ssize_t k = read(fds[0], chunk, sizeof chunk);
+    if (k <= 0) break;
+    data.append(chunk, static_cast<std::size_t>(k));
+  }
+  close(fds[0]);
+  if (timed_out) kill(pid, SIGKILL);
+  int st = 0;
+  waitpid(pid, &st, 0);
+  if (timed_out) { out.status = Guarded<R>::kTimeout; out.error = "no result after " + std::to_string(seconds) + " s"; return out; }
+  if (data.empty()) {
+    out.status = Guarded<R>::kCrash;
+    out.error = WIFSIGNALED(st) ? "killed by signal " + std::to_string(WTERMSIG(st)) : "no result";
+    return out;
+  }
+  if (data[0] == 1 && decode(data.substr(1), out.value)) return out;
+  out.status = data[0] == 2 ? Guarded<R>::kException : Guarded<R>::kCrash;
+  out.error = data.substr(1);
+  return out;
+}
+
 // ---- curve generators --------------------------------------------------------------------
 inline PHQuintic<double> random_curve(Rng& g, double pbox = 3, double wbox = 2) {
   return PHQuintic<double>(g.in_box(pbox), g.in_box(wbox), g.in_box(wbox), g.in_box(wbox));
@@ -125,10 +293,11 @@ inline PHQuintic<double> random_curve(Rng& g, double pbox = 3, double wbox = 2) 
 // A curve whose preimage nearly vanishes: w(t0) = eps * e^{i theta} with w'(t0) = D, so that
 // |w| ~ eps around t0 (theta perpendicular to D unless `free_angle`, which lets the minimum of |w|
 // drop well below eps). t0 may be an end point.
-inline PHQuintic<double> near_degenerate_curve(Rng& g, double* eps_out = nullptr, double* t0_out = nullptr) {
+inline PHQuintic<double> near_degenerate_curve(Rng& g, double* eps_out = nullptr, double* t0_out = nullptr,
+                                                double log_eps_lo = -3.5, double log_eps_hi = -2.0) {
   const int mode = g.integer(0, 9);
   const double t0 = mode == 0 ? 0.0 : mode == 1 ? 1.0 : g.uniform(0.05, 0.95);
-  const double eps = std::pow(10.0, g.uniform(-3.5, -2.0));
+  const double eps = std::pow(10.0, g.uniform(log_eps_lo, log_eps_hi));
   const std::complex<double> D(g.uniform(-3, 3), g.uniform(-3, 3));
   const double th = (mode == 9) ? g.uniform(0, 2 * M_PI) : std::arg(D) + M_PI / 2 + g.uniform(-0.2, 0.2);
   const std::complex<double> wt0 = std::polar(eps, th);

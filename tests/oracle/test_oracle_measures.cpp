@@ -65,7 +65,8 @@ TEST(OracleSelfCheck, FormsAgreeAndRefinementBeatsBruteForce) {
       double bmin = std::numeric_limits<double>::infinity();
       for (int k = 0; k <= 200000; ++k) bmin = std::min(bmin, distance_to_boundary_d(oc.point_d(k / 200000.0), z));
       if (inside_zone(oc.point(Mp(0)), z)) bmin = 0;
-      if (!(e.value <= Mp(bmin) + Mp(1e-15)) || !(e.value >= Mp(bmin) - Mp(1e-6)))
+      // brute force resolves a crossing only to ~ |r'| * 5e-6 / 2
+      if (!(e.value <= Mp(bmin) + Mp(1e-15)) || !(e.value >= Mp(bmin) - Mp(1e-4)))
         log.add("SELF-clearance", where(seed, i, c) + " oracle=" + e.value.str(20) + " brute=" + fmt(bmin));
       if (!(abs(distance_to_zone(oc.point(e.where), z) - e.value) <= Mp(1e-25)) && e.value > Mp(0))
         log.add("SELF-clearance-where", where(seed, i, c));
@@ -317,10 +318,6 @@ TEST(OracleMeasures, MaxAbsCurvatureEstimate) {
 // ---- Hermite -----------------------------------------------------------------------------
 namespace {
 
-struct HermiteCheckScale {
-  double pos, d0, d5;
-};
-
 void check_hermite(FailureLog& log, const std::string& tag, const HermiteData& data) {
   HermiteBranches hb;
   try { hb = hermite_branches(data); } catch (const std::exception& e) { log.add("EXCEPTION", tag + e.what()); return; }
@@ -412,7 +409,6 @@ TEST(OracleHermite, RandomDataInterpolates) {
       const Pose a{d.p0.re, d.p0.im, g.uniform(-M_PI, M_PI)}, b{d.p5.re, d.p5.im, g.uniform(-M_PI, M_PI)};
       const double c0 = g.uniform(0.5, 6), c5 = g.uniform(0.5, 6);
       d = pose_hermite(a, b, c0, c5);
-      const Mp th(a.heading);
       if (!(std::abs(d.d0.re - c0 * std::cos(a.heading)) <= 1e-15 * c0 && std::abs(d.d0.im - c0 * std::sin(a.heading)) <= 1e-15 * c0 &&
             std::abs(d.d5.re - c5 * std::cos(b.heading)) <= 1e-15 * c5 && std::abs(d.d5.im - c5 * std::sin(b.heading)) <= 1e-15 * c5 &&
             d.p0.re == a.x && d.p0.im == a.y && d.p5.re == b.x && d.p5.im == b.y))
