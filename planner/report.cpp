@@ -41,6 +41,8 @@ J curvature_json(const CurvatureCertificate& c) {
   j["limit"] = number<J>(c.limit);
   j["certified"] = c.certified;
   if (c.witness_t) j["witness_t"] = number<J>(*c.witness_t);
+  if (c.witness_exact) j["witness_t_exact"] = *c.witness_exact;
+  if (c.cusp) j["cusp"] = true;
   j["nodes"] = c.nodes;
   j["exact_fallback"] = c.exact_fallback;
   return j;
@@ -55,6 +57,7 @@ J clearance_json(const ClearanceCertificate& c, const std::optional<std::string>
   if (nearest) j["nearest_zone"] = *nearest;
   j["certified"] = c.certified;
   if (c.witness_t) j["witness_t"] = number<J>(*c.witness_t);
+  if (c.witness_exact) j["witness_t_exact"] = *c.witness_exact;
   j["nodes"] = c.nodes;
   j["exact_fallback"] = c.exact_fallback;
   return j;
@@ -143,13 +146,15 @@ void keys(const json& j, const std::string& path, bool strict, std::initializer_
 
 CurvatureCertificate parse_curvature(const json& j, const std::string& p, bool strict) {
   object(j, p);
-  keys(j, p, strict, {"lower", "upper", "limit", "certified", "witness_t", "nodes", "exact_fallback"});
+  keys(j, p, strict, {"lower", "upper", "limit", "certified", "witness_t", "witness_t_exact", "cusp", "nodes", "exact_fallback"});
   CurvatureCertificate c;
   c.lower = real(required(j, p, "lower"), member(p, "lower"));
   c.upper = real(required(j, p, "upper"), member(p, "upper"));
   c.limit = real(required(j, p, "limit"), member(p, "limit"));
   c.certified = boolean(required(j, p, "certified"), member(p, "certified"));
   if (const json* v = optional(j, "witness_t")) c.witness_t = real(*v, member(p, "witness_t"));
+  if (const json* v = optional(j, "witness_t_exact")) c.witness_exact = string(*v, member(p, "witness_t_exact"));
+  if (const json* v = optional(j, "cusp")) c.cusp = boolean(*v, member(p, "cusp"));
   if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
   if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
   return c;
@@ -159,7 +164,8 @@ ClearanceCertificate parse_clearance(const json& j, const std::string& p, bool s
                                      std::optional<std::string>& nearest) {
   object(j, p);
   keys(j, p, strict,
-       {"lower", "upper", "required", "nearest_zone", "certified", "witness_t", "nodes", "exact_fallback"});
+       {"lower", "upper", "required", "nearest_zone", "certified", "witness_t", "witness_t_exact", "nodes",
+        "exact_fallback"});
   ClearanceCertificate c;
   c.lower = real(required(j, p, "lower"), member(p, "lower"));
   c.upper = real(required(j, p, "upper"), member(p, "upper"));
@@ -168,6 +174,7 @@ ClearanceCertificate parse_clearance(const json& j, const std::string& p, bool s
   if (const json* v = optional(j, "nearest_zone"); v && !v->is_null())
     nearest = string(*v, member(p, "nearest_zone"));
   if (const json* v = optional(j, "witness_t")) c.witness_t = real(*v, member(p, "witness_t"));
+  if (const json* v = optional(j, "witness_t_exact")) c.witness_exact = string(*v, member(p, "witness_t_exact"));
   if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
   if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
   return c;  // nearest_zone (an index into the scenario's zones) is not in the report: -1

@@ -68,6 +68,7 @@ UavReport make_uav(const std::string& id, double a, double b, double c) {
   cl.required = 3.01;
   cl.nearest_zone = 0;
   cl.witness_t = 0.7;
+  cl.witness_exact = "7000000000000000111/10000000000000000000";
   cl.nodes = 7;
   cl.exact_fallback = true;
   u.clearance = cl;
@@ -117,6 +118,7 @@ void expect_same_report(const PlanReport& a, const PlanReport& b) {
       EXPECT_SAME_DOUBLE(x.curvature->limit, y.curvature->limit);
       EXPECT_EQ(x.curvature->certified, y.curvature->certified);
       EXPECT_EQ(x.curvature->witness_t, y.curvature->witness_t);
+      EXPECT_EQ(x.curvature->cusp, y.curvature->cusp);
       EXPECT_EQ(x.curvature->nodes, y.curvature->nodes);
       EXPECT_EQ(x.curvature->exact_fallback, y.curvature->exact_fallback);
     }
@@ -127,6 +129,7 @@ void expect_same_report(const PlanReport& a, const PlanReport& b) {
       EXPECT_SAME_DOUBLE(x.clearance->required, y.clearance->required);
       EXPECT_EQ(x.clearance->certified, y.clearance->certified);
       EXPECT_EQ(x.clearance->witness_t, y.clearance->witness_t);
+      EXPECT_EQ(x.clearance->witness_exact, y.clearance->witness_exact);
       EXPECT_EQ(x.clearance->nodes, y.clearance->nodes);
       EXPECT_EQ(x.clearance->exact_fallback, y.clearance->exact_fallback);
     }
