@@ -46,6 +46,13 @@ struct Segment {
   std::array<double, 4> box;
 };
 
+template <class K>
+std::vector<typename K::Point_2> kernel_polygon(const std::vector<Complex<double>>& vertices) {
+  std::vector<typename K::Point_2> poly;
+  for (const auto& v : vertices) poly.emplace_back(typename K::FT(v.re), typename K::FT(v.im));
+  return poly;
+}
+
 struct ZoneGeometry {
   bool disc = false;
   Complex<double> centre;
@@ -53,6 +60,7 @@ struct ZoneGeometry {
   std::vector<Complex<double>> vertices;
   std::vector<Segment> edges;
   std::array<double, 4> box;
+  std::vector<IntervalKernel::Point_2> interval_polygon;  // the vertices for CGAL's interval filter
 };
 
 ZoneGeometry prepare(const Zone& zone) {
@@ -76,23 +84,21 @@ ZoneGeometry prepare(const Zone& zone) {
     g.edges.push_back({a, b, box_of({a, b})});
   }
   g.box = box_of(g.vertices);
+  g.interval_polygon = kernel_polygon<IntervalKernel>(g.vertices);
   return g;
 }
 
 // Is the point certainly inside the closed polygon? The interval filter decides unless the
 // point is within rounding of the boundary; then the exact point decides.
-template <class K, class FT>
-bool inside_polygon_with(const std::vector<Complex<double>>& vertices, const FT& x, const FT& y) {
-  std::vector<typename K::Point_2> poly;
-  for (const auto& v : vertices) poly.emplace_back(FT(v.re), FT(v.im));
-  return CGAL::bounded_side_2(poly.begin(), poly.end(), typename K::Point_2(x, y), K()) != CGAL::ON_UNBOUNDED_SIDE;
-}
 bool point_inside(const ZoneGeometry& z, const CI& q, const std::function<Complex<Rational>()>& exact_point) {
   try {
-    return inside_polygon_with<IntervalKernel>(z.vertices, q.re, q.im);
+    return CGAL::bounded_side_2(z.interval_polygon.begin(), z.interval_polygon.end(), IntervalKernel::Point_2(q.re, q.im),
+                                IntervalKernel()) != CGAL::ON_UNBOUNDED_SIDE;
   } catch (const CGAL::Uncertain_conversion_exception&) {
+    const auto poly = kernel_polygon<ExactKernel>(z.vertices);
     const Complex<Rational> e = exact_point();
-    return inside_polygon_with<ExactKernel>(z.vertices, e.re, e.im);
+    return CGAL::bounded_side_2(poly.begin(), poly.end(), ExactKernel::Point_2(e.re, e.im), ExactKernel()) !=
+           CGAL::ON_UNBOUNDED_SIDE;
   }
 }
 
@@ -124,8 +130,9 @@ double segment_lower(const CurvePiece& piece, const Segment& s) {
   CI normal{Interval(-e.im), Interval(e.re)};
   if (cross(e, c - s.a) < 0) normal = -normal;
   const double along_normal = axis_bound(piece, normal, max_of(dot(a, normal), dot(b, normal)));
-  const double len2 = norm2(e), lambda = len2 > 0 ? std::clamp(dot(c - s.a, e) / len2, 0.0, 1.0) : 0.0;
-  const CI u = interval_point(c - (s.a + lambda * e));
+  const double len2 = norm2(e), lambda = len2 > 0 ? dot(c - s.a, e) / len2 : 0.0;
+  if (lambda > 0 && lambda < 1) return along_normal;  // the normal is the nearest direction
+  const CI u = interval_point(c - (lambda <= 0 ? s.a : s.b));
   return std::max(along_normal, axis_bound(piece, u, max_of(dot(a, u), dot(b, u))));
 }
 

@@ -45,6 +45,10 @@ struct Decision {
 
 // A parameter in [0, 1] where w = u + iv vanishes (a common real root of u and v), if any.
 std::optional<double> cusp_parameter(const PHQuintic<double>& curve) {
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    if (curve.convert<Interval>().sigma().range().first.inf() > 0) return std::nullopt;  // sigma > 0
+  }
   const auto& w = curve.preimage();
   const auto power = [](double a, double b, double c) {
     return Bernstein<Rational>({Rational(a), Rational(b), Rational(c)}).to_power();

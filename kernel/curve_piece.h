@@ -57,11 +57,11 @@ struct CurvePiece {
   }
 };
 
-// The whole curve as a piece on [0, 1]: exact rational control points, enclosed in intervals.
+// The whole curve as a piece on [0, 1]: the exact control points enclosed by interval
+// arithmetic on the exact (binary64) preimage. Needs upward rounding (CGAL::Protect_FPU_rounding).
 inline CurvePiece whole_curve_piece(const PHQuintic<double>& curve) {
-  const auto exact = curve.convert<Rational>().control_points();
   CurvePiece piece;
-  for (int i = 0; i < 6; ++i) piece.p[i] = convert<Interval>(exact[i]);
+  piece.p = curve.convert<Interval>().control_points();
   return piece;
 }
 
