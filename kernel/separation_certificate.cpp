@@ -1,7 +1,7 @@
 // Separation certificate: branch and bound over arc-length (time) intervals. An s-interval maps
 // to a t-interval on each path (t(s) is monotone; the ends are verified by interval evaluation
-// of s(t)), whose control hull bounds the positions; boxes give the lower bound, interval
-// positions at one instant the upper bound.
+// of s(t)), whose control hull bounds the positions. Lower bounds: the boxes' distance and a
+// second-order bound from the relative motion; upper bounds: interval positions at one instant.
 #include "certificates.h"
 #include "curve_piece.h"
 #include "measures.h"
