@@ -401,8 +401,14 @@ TEST(OracleClearance, PathEntersZone) {
         default: z = star_polygon(g, {P.real(), P.imag()}, R); break;  // star-shaped about P
       }
     }
-    zones.insert(zones.begin() + g.integer(0, static_cast<int>(zones.size())), z);
-    const Extremum E = min_clearance(oc, zones);
+    const int at = g.integer(0, static_cast<int>(zones.size()));
+    zones.insert(zones.begin() + at, z);
+    Extremum E = min_clearance(oc, zones);
+    if (!(E.value <= Mp(1e-20))) {
+      // A random convex polygon near P need not contain P; a disc about P always does.
+      zones[at] = DiscZone{{P.real(), P.imag()}, g.uniform(0.05, 0.5)};
+      E = min_clearance(oc, zones);
+    }
     if (!(E.value <= Mp(1e-20))) {
       log.add("GENERATOR", case_tag(seed, i) + " expected an entering case, oracle clearance " + E.value.str(10));
       continue;
