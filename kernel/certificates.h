@@ -66,7 +66,8 @@ struct SeparationCertificate {
 };
 
 // Two UAVs leaving together at the same constant speed: at arc length s they are at
-// r_a(t_a(s)) and r_b(t_b(s)).
+// r_a(t_a(s)) and r_b(t_b(s)). The enclosure meets `tolerance` unless a node budget runs out
+// (nearly uniform, sharply curved relative motion); it is valid either way.
 SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b,
                                          double required, double tolerance = 1e-9);
 

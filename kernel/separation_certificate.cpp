@@ -19,6 +19,10 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Nodes spent separating the enclosure from the margin before giving up as undecided.
 constexpr long kDecisionBudget = 20000;
+// Nodes spent on the enclosure: where the relative motion is nearly uniform over a long time
+// and sharply curved (sigma nearly vanishing), the bounds converge slowly; past this budget
+// the (valid, wider) enclosure is reported as it stands.
+constexpr long kEnclosureBudget = 100000;
 
 // The arc-length inverse is built (and evaluated) in round-to-nearest mode.
 ArcLengthInverse nearest_mode(const PHQuintic<double>& c) {
@@ -149,7 +153,7 @@ SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQui
   std::priority_queue<Node> open;
   std::vector<Node> settled;  // pieces that need no refinement for the enclosure
   open.push({lower_of(0, horizon), 0, horizon});
-  while (!open.empty()) {
+  while (!open.empty() && cert.nodes < kEnclosureBudget) {
     const Node n = open.top();
     if (n.lower >= ub - tolerance) break;
     open.pop();

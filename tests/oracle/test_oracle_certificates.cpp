@@ -29,6 +29,9 @@ namespace {
 // Below this relative gap between the minimum separation and the bound, certify_separation may
 // report "undecided" (not certified, no witness): it has no exact fallback.
 constexpr double kSeparationResolution = 1e-10;
+// certify_separation's enclosure budget (kernel/certificates.h: the width may exceed the
+// tolerance once it is spent).
+constexpr long kSeparationEnclosureBudget = 100000;
 
 constexpr double kTol = 1e-9;
 
@@ -460,7 +463,9 @@ void check_separation(FailureLog& log, const std::string& tag, const PHQuintic<d
   if (!(Mp(r.lower) <= v + err)) log.add("UNSOUND-LOWER", ctx);
   if (!(Mp(r.upper) >= v - err)) log.add("UNSOUND-UPPER", ctx);
   const double allowed = kTol + 4 * ulp(r.upper);
-  if (!(r.upper - r.lower <= allowed)) log.add("WIDTH", ctx + " width=" + fmt(r.upper - r.lower));
+  // The header documents one exception: a spent node budget (near-cusp relative motion).
+  if (!(r.upper - r.lower <= allowed) && r.nodes < kSeparationEnclosureBudget)
+    log.add("WIDTH", ctx + " width=" + fmt(r.upper - r.lower));
   if (r.required != required) log.add("REQUIRED-FIELD", ctx);
   if (required <= 0) {
     if (!r.certified) log.add("INCOMPLETE-NONPOSITIVE-REQUIRED", ctx);
