@@ -50,10 +50,10 @@ HermiteBranches hermite_branches(const HermiteData& data) {
     const Cd w2 = s2 * std::sqrt(d5);
     const Cd root = std::sqrt(120.0 * (p5 - p0) - 15.0 * (d0 + d5) + 10.0 * w0 * w2);
     const Cd w1 = -0.75 * (w0 + w2) + sr * 0.25 * root;
-    out.curves[k] = PHQuintic<double>(data.p0, from_std(w0), from_std(w1), from_std(w2));
-    out.bending_energy[k] = bending_energy(out.curves[k]);
     if (!std::isfinite(w1.real()) || !std::isfinite(w1.imag()))
       throw std::invalid_argument("hermite: input magnitudes overflow binary64");
+    out.curves[k] = PHQuintic<double>(data.p0, from_std(w0), from_std(w1), from_std(w2));
+    out.bending_energy[k] = bending_energy(out.curves[k]);
   }
   // Least energy; energies within kEnergyTieTolerance (relative) tie and the lowest index wins.
   for (int k = 1; k < 4; ++k) {
