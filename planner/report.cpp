@@ -291,14 +291,7 @@ PlanReport parse_report(const nlohmann::json& doc) {
   return r;
 }
 
-PlanReport load_report(const std::string& path) {
-  const json doc = read_json_file(path);
-  try {
-    return parse_report(doc);
-  } catch (const InputError& e) {
-    throw InputError(e.json_path(), e.detail(), path);
-  }
-}
+PlanReport load_report(const std::string& path) { return load_json_file(path, parse_report); }
 
 void write_text_file_atomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;

@@ -431,13 +431,6 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   return sc;
 }
 
-Scenario load_scenario(const std::string& path) {
-  const json doc = read_json_file(path);
-  try {
-    return parse_scenario(doc);
-  } catch (const InputError& e) {
-    throw InputError(e.json_path(), e.detail(), path);
-  }
-}
+Scenario load_scenario(const std::string& path) { return load_json_file(path, parse_scenario); }
 
 }  // namespace phplan

@@ -65,6 +65,18 @@ std::string_view default_scenario_json();
 // Reads a JSON file. Missing/unreadable file, syntax errors (with line and column), numbers
 // outside the binary64 range and duplicate object keys are InputErrors naming the file.
 nlohmann::json read_json_file(const std::string& path);
+
+// Reads the JSON file at path and parses it with parse; an InputError from parse gains the
+// file's name.
+template <class Parse>
+auto load_json_file(const std::string& path, Parse parse) {
+  const nlohmann::json doc = read_json_file(path);
+  try {
+    return parse(doc);
+  } catch (const InputError& e) {
+    throw InputError(e.json_path(), e.detail(), path);
+  }
+}
 // The same for text already in memory; `source` names it in messages.
 nlohmann::json parse_json_text(std::string_view text, const std::string& source);
 
