@@ -244,7 +244,7 @@ std::vector<UavReport> parse_uavs(const json& j, const std::string& p) {
 }
 
 // Stages are read leniently: unknown keys are ignored and `uavs` entries that are not objects
-// (e.g. the spec's placeholder string) are skipped; object entries must still be well-typed.
+// (e.g. the spec's elided "...per-UAV objects as above..." string) are skipped; object entries must still be well-typed.
 StageReport parse_stage(const json& j, const std::string& p) {
   object(j, p);
   StageReport s;

@@ -91,29 +91,25 @@ const GaussRule& gauss_rule() {
   static const GaussRule rule = [] {
     GaussRule g;
     const Mp one(1), eps(1e-55);
-    for (int i = 0; i < kGaussN; ++i) {
-      Mp x(std::cos(M_PI * (i + 0.75) / (kGaussN + 0.5)));
-      Mp dp;
-      for (int it = 0; it < 100; ++it) {
-        Mp p0(1), p1 = x;
-        for (int k = 1; k < kGaussN; ++k) {
-          Mp p2 = (Mp(2 * k + 1) * x * p1 - Mp(k) * p0) / Mp(k + 1);
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = Mp(kGaussN) * (x * p1 - p0) / (x * x - one);
-        const Mp dx = p1 / dp;
-        x -= dx;
-        if (abs(dx) < eps) break;
-      }
-      // recompute derivative at the converged node
+    // P_n(x) and P_n'(x) by the three-term recurrence.
+    const auto legendre = [&](const Mp& x) {
       Mp p0(1), p1 = x;
       for (int k = 1; k < kGaussN; ++k) {
         Mp p2 = (Mp(2 * k + 1) * x * p1 - Mp(k) * p0) / Mp(k + 1);
         p0 = p1;
         p1 = p2;
       }
-      dp = Mp(kGaussN) * (x * p1 - p0) / (x * x - one);
+      return std::pair<Mp, Mp>(p1, Mp(kGaussN) * (x * p1 - p0) / (x * x - one));
+    };
+    for (int i = 0; i < kGaussN; ++i) {
+      Mp x(std::cos(M_PI * (i + 0.75) / (kGaussN + 0.5)));
+      for (int it = 0; it < 100; ++it) {
+        const auto [p, dp] = legendre(x);
+        const Mp dx = p / dp;
+        x -= dx;
+        if (abs(dx) < eps) break;
+      }
+      const Mp dp = legendre(x).second;  // at the converged node
       g.x.push_back(x);
       g.w.push_back(Mp(2) / ((one - x * x) * dp * dp));
     }

@@ -301,7 +301,7 @@ TEST(Report, ForeignMinimalReportParses) {
 }
 
 TEST(Report, SpecExampleParses) {
-  // The example in report.md, placeholder stage entry included.
+  // The example in report.md, its elided stage entry included.
   const json doc = json::parse(R"({
   "scenario": "two-uav-sample",
   "status": "solved",
@@ -336,7 +336,7 @@ TEST(Report, SpecExampleParses) {
 
 TEST(Report, StagesAreFlexible) {
   json doc = minimal();
-  doc["stages"] = json::parse(R"([{"name": "safety", "figure": 7, "uavs": ["placeholder",
+  doc["stages"] = json::parse(R"([{"name": "safety", "figure": 7, "uavs": ["elided",
       {"id": "A", "start": [0, 0], "preimage": {"w0": [1, 0], "w1": [1, 0], "w2": [1, 0]}, "note": "x"}]},
       {"note": "no name"}])");
   const PlanReport r = parse_report(doc);
