@@ -2,6 +2,7 @@
 # entry points. CGAL is confined to clearance_certificate.cpp.
 add_library(phplan_kernel STATIC
   hermite.cpp
+  dubins.cpp
   measures.cpp
   real_roots.cpp
   nonnegativity.cpp

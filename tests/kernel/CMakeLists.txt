@@ -5,4 +5,5 @@ phplan_test(kernel_tests
   offset_test.cpp
   real_roots_test.cpp
   certificates_test.cpp
+  dubins_test.cpp
   LIBS phplan_kernel)
