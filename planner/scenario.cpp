@@ -1,12 +1,16 @@
 // Scenario parsing and validation. CGAL is used here only for the exact polygon predicates
-// (simplicity, collinearity, segment intersection); it stays confined to this translation unit.
+// (simplicity, collinearity, segment intersection, point in polygon); it stays confined to this
+// translation unit. Start and goal clearances are decided in exact rational arithmetic (GMP),
+// their distances rounded for messages with MPFR.
 #include "scenario.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
+#include <mpfr.h>
 
-#include <cctype>
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -14,6 +18,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <numeric>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -48,13 +53,18 @@ std::string InputError::with_file() const {
 // ---------------------------------------------------------------------------------------------
 // Strict JSON helpers
 
+namespace {
+// ASCII only: std::isalnum depends on the locale.
+bool ascii_alnum(char c) { return (c >= '0' && c <= '9') || (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
+}  // namespace
+
 namespace jsonio {
 
 namespace {
 bool is_identifier(std::string_view k) {
   if (k.empty()) return false;
   for (char c : k)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-')) return false;
+    if (!(ascii_alnum(c) || c == '_' || c == '-')) return false;
   return true;
 }
 const char* type_name(const json& j) {
@@ -73,9 +83,13 @@ const char* type_name(const json& j) {
 std::string got(const json& j) { return std::string(" (got ") + type_name(j) + ")"; }
 }  // namespace
 
+std::string string_literal(std::string_view s) {
+  // A document built in memory may hold invalid UTF-8, on which a strict dump() would throw.
+  return json(std::string(s)).dump(-1, ' ', false, json::error_handler_t::replace);
+}
 std::string member(const std::string& parent, std::string_view key) {
   if (is_identifier(key)) return parent.empty() ? std::string(key) : parent + "." + std::string(key);
-  return parent + "[" + json(std::string(key)).dump() + "]";
+  return parent + "[" + string_literal(key) + "]";
 }
 std::string element(const std::string& parent, std::size_t index) {
   return parent + "[" + std::to_string(index) + "]";
@@ -258,14 +272,16 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_2;
 using Segment = K::Segment_2;
 
-bool valid_name(const std::string& s) {
-  if (s.empty()) return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-')) return false;
-  return true;
-}
-
 std::string num(double v) { return json(v).dump(); }
+
+// `name` and UAV ids become file names: a portable character set, and neither "." nor "..",
+// which name directories.
+void require_file_name(const std::string& s, const std::string& path, const std::string& use) {
+  bool ok = !s.empty() && s != "." && s != "..";
+  for (char c : s) ok = ok && (ascii_alnum(c) || c == '.' || c == '_' || c == '-');
+  if (!ok)
+    fail(path, "must match [A-Za-z0-9._-]+ and not be \".\" or \"..\" (" + use + "; got " + string_literal(s) + ")");
+}
 
 double radians_from_degrees(double deg) {
   double r = std::fmod(deg, 360.0);  // exact
@@ -293,7 +309,7 @@ double positive(const json& j, const std::string& path) {
 double non_negative(const json& j, const std::string& path) {
   const double v = finite_number(j, path);
   if (!(v >= 0)) fail(path, "must be >= 0 (got " + num(v) + ")");
-  return v;
+  return v == 0 ? 0.0 : v;  // -0 would print as "-0.0" in messages and reports
 }
 
 std::string id_of(const json& j, const std::string& path) {
@@ -302,10 +318,29 @@ std::string id_of(const json& j, const std::string& path) {
   return id;
 }
 
+// The first pair a < b (in index order) of coinciding vertices; sorting keeps it O(n log n).
+std::optional<std::pair<std::size_t, std::size_t>> first_coinciding(const std::vector<Complex<double>>& v) {
+  std::vector<std::size_t> order(v.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return v[a].re < v[b].re || (v[a].re == v[b].re && v[a].im < v[b].im);
+  });
+  std::optional<std::pair<std::size_t, std::size_t>> first;
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const std::pair<std::size_t, std::size_t> ab{order[k - 1], order[k]};  // a < b: the sort is stable
+    if (v[ab.first] == v[ab.second] && (!first || ab < *first)) first = ab;
+  }
+  return first;
+}
+
 // Adjacent edges (p, q), (q, r) overlap beyond their common vertex q.
 bool folds_back(const Point& p, const Point& q, const Point& r) {
   return CGAL::collinear(p, q, r) && !CGAL::collinear_are_strictly_ordered_along_line(p, q, r);
 }
+
+// Naming the offending edges of a non-simple polygon tries every pair of edges; past this many
+// vertices the message names none rather than take quadratic time.
+constexpr std::size_t kMaxVerticesToNameEdges = 2048;
 
 PolygonZone parse_polygon(const json& j, const std::string& path) {
   array(j, path);
@@ -317,20 +352,19 @@ PolygonZone parse_polygon(const json& j, const std::string& path) {
     pts.emplace_back(zone.vertices.back().re, zone.vertices.back().im);
   }
   const std::size_t n = pts.size();
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = a + 1; b < n; ++b)
-      if (pts[a] == pts[b]) {
-        std::string msg = "not a simple polygon (vertices " + std::to_string(a) + " and " +
-                          std::to_string(b) + " coincide";
-        if (a == 0 && b == n - 1) msg += "; do not repeat the closing vertex";
-        fail(path, msg + ")");
-      }
+  if (const auto ab = first_coinciding(zone.vertices)) {
+    const auto [a, b] = *ab;
+    std::string msg = "not a simple polygon (vertices " + std::to_string(a) + " and " + std::to_string(b) + " coincide";
+    if (a == 0 && b == n - 1) msg += "; do not repeat the closing vertex";
+    fail(path, msg + ")");
+  }
   bool all_collinear = true;
   for (std::size_t k = 2; k < n && all_collinear; ++k) all_collinear = CGAL::collinear(pts[0], pts[1], pts[k]);
   if (all_collinear) fail(path, "not a simple polygon (zero area: all vertices are collinear)");
 
   const CGAL::Polygon_2<K> poly(pts.begin(), pts.end());
   if (poly.is_simple()) return zone;
+  if (n > kMaxVerticesToNameEdges) fail(path, "not a simple polygon");
   // Name a pair of offending edges; edge k joins vertices k and k+1 (mod n).
   auto edge = [&](std::size_t k) { return Segment(pts[k], pts[(k + 1) % n]); };
   for (std::size_t a = 0; a < n; ++a)
@@ -364,6 +398,142 @@ DiscZone parse_circle(const json& j, const std::string& path) {
   return d;
 }
 
+// ---- Start and goal clearance, decided exactly
+//
+// Every binary64 input is an exact dyadic rational, so squared distances are exact rationals and
+// "distance < d_s" is decided without rounding; only the distance printed is rounded.
+
+// How a point violates a zone's safety margin.
+struct Encroachment {
+  enum class Kind { inside, on_boundary, closer } kind;
+  double distance = 0;  // closer: the exact distance rounded down, so it prints below the margin
+};
+
+// An MPFR number holding q rounded towards rnd. Intermediates get 128 bits, so that a distance
+// that is a double (its square has at most 106 bits) comes out exactly.
+struct BigFloat {
+  mpfr_t v;
+  BigFloat(const Rational& q, mpfr_rnd_t rnd) {
+    mpfr_init2(v, 128);
+    mpfr_set_q(v, q.get_mpq_t(), rnd);
+  }
+  ~BigFloat() { mpfr_clear(v); }
+  BigFloat(const BigFloat&) = delete;
+  BigFloat& operator=(const BigFloat&) = delete;
+};
+
+double sqrt_down(const Rational& q) {
+  BigFloat r(q, MPFR_RNDD);
+  mpfr_sqrt(r.v, r.v, MPFR_RNDD);
+  return mpfr_get_d(r.v, MPFR_RNDD);
+}
+
+// sqrt(d2) - radius for d2 > radius^2, rounded down; computed as (d2 - radius^2) / (sqrt(d2) +
+// radius), which does not cancel when the point is near the circle.
+double distance_beyond_radius_down(const Rational& d2, double radius) {
+  const Rational r(radius);
+  BigFloat excess(d2 - r * r, MPFR_RNDD), denominator(d2, MPFR_RNDU);
+  mpfr_sqrt(denominator.v, denominator.v, MPFR_RNDU);
+  mpfr_add_d(denominator.v, denominator.v, radius, MPFR_RNDU);
+  mpfr_div(excess.v, excess.v, denominator.v, MPFR_RNDD);
+  return mpfr_get_d(excess.v, MPFR_RNDD);
+}
+
+Rational squared_distance_to_segment(const Complex<Rational>& p, const Complex<Rational>& a,
+                                     const Complex<Rational>& b) {
+  const Complex<Rational> e = b - a, v = p - a;
+  const Rational along = dot(v, e), length2 = norm2(e);
+  if (along <= 0) return norm2(v);
+  if (along >= length2) return norm2(p - b);
+  const Rational c = cross(e, v);
+  return c * c / length2;
+}
+
+// True only when the box [lo, hi] is certainly farther than margin from p along an axis; exact
+// though computed in doubles: rounding is monotone, so fl(u - w) > m (a double) implies u - w > m.
+bool box_beyond(const Complex<double>& p, const Complex<double>& lo, const Complex<double>& hi, double margin) {
+  return lo.re - p.re > margin || p.re - hi.re > margin || lo.im - p.im > margin || p.im - hi.im > margin;
+}
+
+std::optional<Encroachment> encroachment(const Complex<double>& p, const DiscZone& disc, double margin) {
+  const Rational d2 = norm2(convert<Rational>(p) - convert<Rational>(disc.center));
+  const Rational radius(disc.radius), reach = radius + Rational(margin);
+  const int side = cmp(d2, radius * radius);
+  if (side < 0) return Encroachment{Encroachment::Kind::inside};
+  if (side == 0) return margin > 0 ? std::optional(Encroachment{Encroachment::Kind::on_boundary}) : std::nullopt;
+  if (d2 < reach * reach)
+    return Encroachment{Encroachment::Kind::closer, distance_beyond_radius_down(d2, disc.radius)};
+  return std::nullopt;
+}
+
+std::optional<Encroachment> encroachment(const Complex<double>& p, const PolygonZone& zone, double margin) {
+  const auto& v = zone.vertices;
+  Complex<double> lo = v[0], hi = v[0];
+  for (const auto& q : v) {
+    lo = {std::min(lo.re, q.re), std::min(lo.im, q.im)};
+    hi = {std::max(hi.re, q.re), std::max(hi.im, q.im)};
+  }
+  if (box_beyond(p, lo, hi, margin)) return std::nullopt;
+
+  std::vector<Point> pts;
+  for (const auto& q : v) pts.emplace_back(q.re, q.im);
+  switch (CGAL::bounded_side_2(pts.begin(), pts.end(), Point(p.re, p.im), K())) {
+    case CGAL::ON_BOUNDED_SIDE: return Encroachment{Encroachment::Kind::inside};
+    case CGAL::ON_BOUNDARY:
+      return margin > 0 ? std::optional(Encroachment{Encroachment::Kind::on_boundary}) : std::nullopt;
+    case CGAL::ON_UNBOUNDED_SIDE: break;
+  }
+  const Rational margin2 = Rational(margin) * Rational(margin);
+  const Complex<Rational> exact_p = convert<Rational>(p);
+  std::optional<Rational> nearest2;  // the least squared distance below margin2 over the edges
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Complex<double>& a = v[k];
+    const Complex<double>& b = v[(k + 1) % v.size()];
+    const Complex<double> edge_lo{std::min(a.re, b.re), std::min(a.im, b.im)};
+    const Complex<double> edge_hi{std::max(a.re, b.re), std::max(a.im, b.im)};
+    if (box_beyond(p, edge_lo, edge_hi, margin)) continue;
+    Rational d2 = squared_distance_to_segment(exact_p, convert<Rational>(a), convert<Rational>(b));
+    if (d2 < margin2 && (!nearest2 || d2 < *nearest2)) nearest2 = std::move(d2);
+  }
+  if (!nearest2) return std::nullopt;
+  return Encroachment{Encroachment::Kind::closer, sqrt_down(*nearest2)};
+}
+
+// Six significant digits, or all of them when six would round up to the margin.
+std::string distance_text(double distance, double margin) {
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, distance, std::chars_format::general, 6).ptr;
+  double shown = 0;
+  std::from_chars(buf, end, shown);
+  return shown < margin ? std::string(buf, end) : num(distance);
+}
+
+// A start or goal inside a zone, or closer to it than d_s, makes every path unsafe: bad input.
+void require_safe_ends(const Scenario& sc) {
+  for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
+    const UavSpec& u = sc.uavs[i];
+    for (const auto& [which, pose] : {std::pair<const char*, const Pose&>{"start", u.start}, {"goal", u.goal}}) {
+      const Complex<double> point{pose.x, pose.y};  // clang 14 lambdas cannot capture a structured binding
+      for (std::size_t j = 0; j < sc.zones.size(); ++j) {
+        const auto e = std::visit([&](const auto& z) { return encroachment(point, z, u.safety_margin); }, sc.zones[j]);
+        if (!e) continue;
+        const std::string zone = "zone " + string_literal(sc.zone_ids[j]);
+        const std::string closer = ", closer than its safety_margin " + num(u.safety_margin);
+        std::string where;
+        switch (e->kind) {
+          case Encroachment::Kind::inside: where = "inside " + zone; break;
+          case Encroachment::Kind::on_boundary: where = "on the boundary of " + zone + closer; break;
+          case Encroachment::Kind::closer:
+            where = distance_text(e->distance, u.safety_margin) + " from " + zone + closer;
+            break;
+        }
+        fail(member(element("uavs", i), which),
+             "UAV " + string_literal(u.id) + " " + which + " is " + where + " (no path can be safe)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const nlohmann::json& doc) {
@@ -373,7 +543,7 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   Scenario sc;
 
   sc.name = string(required(doc, root, "name"), "name");
-  if (!valid_name(sc.name)) fail("name", "must match [A-Za-z0-9._-]+ (got " + json(sc.name).dump() + ")");
+  require_file_name(sc.name, "name", "it names the output files");
 
   std::optional<double> default_rho, default_ds;
   if (const json* d = optional(doc, "defaults")) {
@@ -391,8 +561,9 @@ Scenario parse_scenario(const nlohmann::json& doc) {
     const json& u = object(uavs[i], p);
     only_keys(u, p, {"id", "start", "goal", "min_turn_radius", "safety_margin"});
     UavSpec spec;
-    spec.id = id_of(u, p);
-    if (!uav_ids.insert(spec.id).second) fail(member(p, "id"), "duplicate id " + json(spec.id).dump());
+    spec.id = string(required(u, p, "id"), member(p, "id"));
+    require_file_name(spec.id, member(p, "id"), "it names the trajectory file <id>.csv");
+    if (!uav_ids.insert(spec.id).second) fail(member(p, "id"), "duplicate id " + string_literal(spec.id));
     spec.start = parse_pose(required(u, p, "start"), member(p, "start"), spec.start_heading_deg);
     spec.goal = parse_pose(required(u, p, "goal"), member(p, "goal"), spec.goal_heading_deg);
     if (const json* v = optional(u, "min_turn_radius")) spec.min_turn_radius = positive(*v, member(p, "min_turn_radius"));
@@ -402,7 +573,7 @@ Scenario parse_scenario(const nlohmann::json& doc) {
     else if (default_ds) spec.safety_margin = *default_ds;
     else fail(member(p, "safety_margin"), "missing (and no defaults.safety_margin)");
     if (spec.safety_margin <= spec.min_turn_radius)
-      sc.warnings.push_back(p + " (" + json(spec.id).dump() + "): safety_margin " + num(spec.safety_margin) +
+      sc.warnings.push_back(p + " (" + string_literal(spec.id) + "): safety_margin " + num(spec.safety_margin) +
                             " <= min_turn_radius " + num(spec.min_turn_radius) +
                             "; the seed paper asks d_s > rho (its eq. 18)");
     sc.uavs.push_back(std::move(spec));
@@ -416,7 +587,7 @@ Scenario parse_scenario(const nlohmann::json& doc) {
       const json& z = object((*zs)[j], p);
       only_keys(z, p, {"id", "polygon", "circle"});
       const std::string id = id_of(z, p);
-      if (!zone_ids.insert(id).second) fail(member(p, "id"), "duplicate id " + json(id).dump());
+      if (!zone_ids.insert(id).second) fail(member(p, "id"), "duplicate id " + string_literal(id));
       const json* poly = optional(z, "polygon");
       const json* circ = optional(z, "circle");
       if (poly && circ) fail(p, "a zone has exactly one of \"polygon\" and \"circle\" (got both)");
@@ -428,6 +599,7 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   }
 
   if (const json* s = optional(doc, "separation")) sc.separation = non_negative(*s, "separation");
+  require_safe_ends(sc);
   return sc;
 }
 

@@ -38,7 +38,7 @@ class InputError : public std::runtime_error {
 };
 
 struct UavSpec {
-  std::string id;
+  std::string id;                    // [A-Za-z0-9._-]+, not "." or "..": it names <id>.csv
   Pose start, goal;                  // headings in radians, reduced to (-pi, pi]
   double start_heading_deg = 0;      // the headings exactly as given in the file
   double goal_heading_deg = 0;
@@ -55,7 +55,9 @@ struct Scenario {
   std::vector<std::string> warnings;  // accepted but questionable input (e.g. d_s <= rho)
 };
 
-// Validates and converts a parsed scenario document. Throws InputError.
+// Validates and converts a parsed scenario document: every rule of scenario.md, and a start or
+// goal that no path can leave or reach safely (inside a zone, or closer to one than the UAV's
+// safety margin; decided exactly) is bad input at uavs[i].start / .goal. Throws InputError.
 Scenario parse_scenario(const nlohmann::json& doc);
 // Reads, parses (duplicate keys are errors too) and validates a scenario file. Throws InputError.
 Scenario load_scenario(const std::string& path);
@@ -87,6 +89,8 @@ using json = nlohmann::json;
 // quoted: member("defaults", "a b") = "defaults[\"a b\"]". element("uavs", 1) = "uavs[1]".
 std::string member(const std::string& parent, std::string_view key);
 std::string element(const std::string& parent, std::size_t index);
+// A string as a JSON literal for messages ("a\"b"); invalid UTF-8 is replaced, not thrown on.
+std::string string_literal(std::string_view s);
 // The root document is named "(root)" in messages.
 std::string display(const std::string& path);
 [[noreturn]] void fail(const std::string& path, const std::string& detail);
