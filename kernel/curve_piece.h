@@ -65,8 +65,9 @@ inline CurvePiece whole_curve_piece(const PHQuintic<double>& curve) {
   return piece;
 }
 
-// A lower bound of the distance between two axis-aligned boxes (0 when they overlap); valid
-// under any rounding mode.
+// A lower bound of the distance between two axis-aligned boxes (0 when they overlap). Needs
+// upward rounding (CGAL::Protect_FPU_rounding): CGAL's interval sqrt switches the rounding mode
+// and leaves it upward.
 inline double box_distance(const std::array<double, 4>& u, const std::array<double, 4>& v) {
   const auto gap = [](double lo1, double hi1, double lo2, double hi2) {
     const double g = std::max((Interval(lo2) - Interval(hi1)).inf(), (Interval(lo1) - Interval(hi2)).inf());

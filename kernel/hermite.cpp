@@ -32,7 +32,8 @@ HermiteData pose_hermite(const Pose& from, const Pose& to, double c0, double c5)
           {c5 * std::cos(to.heading), c5 * std::sin(to.heading)}};
 }
 
-HermiteBranches hermite_branches(const HermiteData& data) {
+PHQuintic<double> hermite_branch(const HermiteData& data, int k) {
+  if (k < 0 || k > 3) throw std::invalid_argument("hermite: branch index must be 0..3");
   require_finite(data.p0, "p0");
   require_finite(data.p5, "p5");
   require_finite(data.d0, "d0");
@@ -44,15 +45,19 @@ HermiteBranches hermite_branches(const HermiteData& data) {
 
   const Cd p0 = to_std(data.p0), p5 = to_std(data.p5), d0 = to_std(data.d0), d5 = to_std(data.d5);
   const Cd w0 = std::sqrt(d0);
+  const double s2 = (k & 2) ? -1.0 : 1.0, sr = (k & 1) ? -1.0 : 1.0;
+  const Cd w2 = s2 * std::sqrt(d5);
+  const Cd root = std::sqrt(120.0 * (p5 - p0) - 15.0 * (d0 + d5) + 10.0 * w0 * w2);
+  const Cd w1 = -0.75 * (w0 + w2) + sr * 0.25 * root;
+  if (!std::isfinite(w1.real()) || !std::isfinite(w1.imag()))
+    throw std::invalid_argument("hermite: input magnitudes overflow binary64");
+  return PHQuintic<double>(data.p0, from_std(w0), from_std(w1), from_std(w2));
+}
+
+HermiteBranches hermite_branches(const HermiteData& data) {
   HermiteBranches out;
   for (int k = 0; k < 4; ++k) {
-    const double s2 = (k & 2) ? -1.0 : 1.0, sr = (k & 1) ? -1.0 : 1.0;
-    const Cd w2 = s2 * std::sqrt(d5);
-    const Cd root = std::sqrt(120.0 * (p5 - p0) - 15.0 * (d0 + d5) + 10.0 * w0 * w2);
-    const Cd w1 = -0.75 * (w0 + w2) + sr * 0.25 * root;
-    if (!std::isfinite(w1.real()) || !std::isfinite(w1.imag()))
-      throw std::invalid_argument("hermite: input magnitudes overflow binary64");
-    out.curves[k] = PHQuintic<double>(data.p0, from_std(w0), from_std(w1), from_std(w2));
+    out.curves[k] = hermite_branch(data, k);
     out.bending_energy[k] = bending_energy(out.curves[k]);
   }
   // Least energy; energies within kEnergyTieTolerance (relative) tie and the lowest index wins.

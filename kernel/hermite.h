@@ -33,6 +33,8 @@ struct HermiteBranches {
 // Throws std::invalid_argument (message names the offending input) on non-finite numbers, zero
 // end derivatives, or p0 = p5 with d0 = d5.
 HermiteBranches hermite_branches(const HermiteData& data);
+// Branch k alone (no bending energies): for following one branch continuously as the data vary.
+PHQuintic<double> hermite_branch(const HermiteData& data, int k);
 PHQuintic<double> hermite_least_energy(const HermiteData& data);
 
 // Energies closer than this (relative) count as tied: mirror branches of centrally symmetric

@@ -39,13 +39,14 @@ std::vector<Cl> preimage_roots(const PowerPreimage& p) {
 
 }  // namespace
 
-ArcLengthInverse::ArcLengthInverse(const PHQuintic<double>& curve) : speed_(curve.sigma()) {
+ArcLengthInverse::ArcLengthInverse(const PHQuintic<double>& curve) {
   const PHQuintic<Rational> exact = curve.convert<Rational>();
   const std::vector<Rational> a = exact.arc_length_polynomial().to_power();
   for (std::size_t i = 0; i < power_.size(); ++i) {
     const double hi = a[i].get_d();
     power_[i] = {hi, Rational(a[i] - Rational(hi)).get_d()};
   }
+  for (std::size_t i = 0; i < speed_.size(); ++i) speed_[i] = Rational((i + 1) * a[i + 1]).get_d();
   length_ = exact.arc_length().get_d();
 }
 
@@ -81,7 +82,9 @@ double ArcLengthInverse::operator()(double s) const {
     const double v = f(t);
     if (v == 0) return t;
     if (v < 0) lo = t; else hi = t;
-    double next = t - v / speed_(t);
+    double slope = speed_[4];
+    for (int i = 3; i >= 0; --i) slope = slope * t + speed_[i];
+    double next = t - v / slope;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket
     if (next == t || std::nextafter(lo, 2.0) >= hi) return next;
     t = next;

@@ -23,7 +23,7 @@ class ArcLengthInverse {
   struct DoubleDouble { double hi, lo; };
   DoubleDouble minus_s_at(double t, double s) const;  // s(t) - s
   std::array<DoubleDouble, 6> power_;  // s(t) in the power basis
-  Bernstein<double> speed_;
+  std::array<double, 5> speed_;        // sigma = s'(t) in the power basis (Newton's slope only)
   double length_;
 };
 double parameter_at_arc_length(const PHQuintic<double>& curve, double s);

@@ -55,6 +55,15 @@ inline double to_double(double x) { return x; }
 inline double to_double(const Interval& x) { return CGAL::to_double(x); }
 inline double to_double(const Rational& x) { return x.get_d(); }
 
+// x rounded to the nearest binary64 (GMP's get_d truncates towards zero); ties go to the
+// truncated value. Assumes |x| is in the binary64 range.
+inline double round_to_nearest(const Rational& x) {
+  const double toward_zero = x.get_d();
+  const double away = std::nextafter(toward_zero, sgn(x) >= 0 ? HUGE_VAL : -HUGE_VAL);
+  if (!std::isfinite(away)) return toward_zero;
+  return abs(Rational(x - Rational(away))) < abs(Rational(x - Rational(toward_zero))) ? away : toward_zero;
+}
+
 template <class To> To exact_from_double(double x);
 template <> inline double exact_from_double<double>(double x) { return x; }
 template <> inline Interval exact_from_double<Interval>(double x) { return Interval(x); }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <queue>
+#include <unordered_map>
 #include <vector>
 
 namespace phplan {
@@ -35,6 +36,7 @@ struct Path {
   Bernstein<Interval> length;             // s(t)
   PHQuintic<Interval> interval_curve;
   ArcLengthInverse inverse;
+  mutable std::unordered_map<double, double> below_, above_;
 
   explicit Path(const PHQuintic<double>& c) : interval_curve(c.convert<Interval>()), inverse(nearest_mode(c)) {
     const auto exact = c.convert<Rational>();
@@ -43,8 +45,14 @@ struct Path {
     length = exact.arc_length_polynomial().convert<Interval>();
   }
 
-  // A parameter t with s(t) <= s certainly (below = true) or s(t) >= s certainly.
+  // A parameter t with s(t) <= s certainly (below = true) or s(t) >= s certainly. Memoised:
+  // neighbouring pieces share their end times, and each bound costs a Newton solve.
   double parameter_bound(double s, bool below) const {
+    auto& memo = below ? below_ : above_;
+    if (const auto it = memo.find(s); it != memo.end()) return it->second;
+    return memo[s] = compute_parameter_bound(s, below);
+  }
+  double compute_parameter_bound(double s, bool below) const {
     double t;
     {
       CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);

@@ -1,7 +1,11 @@
-// The phplan command line: `phplan hermite` (inspect the kernel), `phplan verify` (re-check a
-// plan report), `phplan --version`. Exit codes: 0 success, 1 a claim does not hold, 2 bad input.
+// The phplan command line: `phplan plan` (the main job), `phplan verify` (re-check a plan
+// report), `phplan hermite` (inspect the kernel), `phplan --version`. Exit codes: 0 success
+// (solved, or every claim holds), 1 infeasible or a claim does not hold, 2 bad input (nothing
+// written), 3 the outputs could not be written.
 #include "hermite.h"
 #include "measures.h"
+#include "plan.h"
+#include "plan_output.h"
 #include "report.h"
 #include "verify.h"
 
@@ -10,8 +14,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <sstream>
@@ -66,6 +74,67 @@ std::string fixed(double v, int digits = 6) {
   return buf;
 }
 
+// A whole file's text; a missing or unreadable file is an InputError naming it.
+std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError({}, "cannot read: is a directory", path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({}, std::string("cannot open: ") + std::strerror(errno), path);
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw InputError({}, "read error", path);
+  return buf.str();
+}
+
+template <class Parse>
+auto load_json_text(const std::string& text, const std::string& path, Parse parse) {
+  const nlohmann::json doc = parse_json_text(text, path);
+  try {
+    return parse(doc);
+  } catch (const InputError& e) {
+    throw InputError(e.json_path(), e.detail(), path);
+  }
+}
+
+struct PlanCommand {
+  std::string scenario_path;  // empty: the embedded default scenario
+  std::string mode = "optimal";
+  std::string output = "out";
+  double speed = 1, dt = 0.1;
+  bool no_figures = false, quiet = false;
+};
+
+// The scenario's text exactly as given (it is copied to the output directory) and its parse.
+std::pair<std::string, Scenario> scenario_of(const PlanCommand& cmd) {
+  if (cmd.scenario_path.empty()) {
+    const std::string text(default_scenario_json());
+    return {text, parse_scenario(parse_json_text(text, "(embedded default scenario)"))};
+  }
+  std::string text = read_text_file(cmd.scenario_path);
+  return {text, load_json_text(text, cmd.scenario_path, parse_scenario)};
+}
+
+int run_plan(const PlanCommand& cmd) {
+  const auto [text, scenario] = scenario_of(cmd);
+  for (const std::string& w : scenario.warnings) std::cerr << "phplan: warning: " << w << "\n";
+  PlanOptions options;
+  options.mode = cmd.mode == "paper" ? PlanMode::paper : PlanMode::optimal;
+  if (!cmd.quiet) options.progress = [](const std::string& line) { std::cerr << "phplan: " << line << "\n"; };
+  // Checked before planning too, so that a bad option costs no planning time.
+  if (!(std::isfinite(cmd.speed) && cmd.speed > 0)) throw InputError("--speed", "expected a finite number > 0");
+  if (!(std::isfinite(cmd.dt) && cmd.dt > 0)) throw InputError("--dt", "expected a finite number > 0");
+  const PlanReport report = plan_scenario(scenario, options);
+  write_outputs(cmd.output, compose_outputs(report, text, cmd.speed, cmd.dt));
+  if (!cmd.quiet) {
+    std::cerr << "phplan: " << report.status;
+    if (report.common_length) std::cerr << ", common length " << fixed(*report.common_length, 10);
+    if (report.reason) std::cerr << ": " << *report.reason;
+    std::cerr << "\nphplan: wrote " << cmd.output << "/report.json, " << cmd.output << "/scenario.json"
+              << (report.status == "solved" ? ", and one <id>.csv trajectory per UAV" : "") << "\n";
+  }
+  return report.status == "solved" ? 0 : 1;
+}
+
 int run_verify(const std::string& scenario_path, const std::string& report_path, bool json) {
   const Scenario scenario = load_scenario(scenario_path);
   const PlanReport report = load_report(report_path);
@@ -114,7 +183,7 @@ int run_verify(const std::string& scenario_path, const std::string& report_path,
 int main(int argc, char** argv) {
   CLI::App app{"phplan: certified PH-quintic path planning for UAV fleets"};
   app.set_version_flag("--version", std::string("phplan ") + PHPLAN_VERSION);
-  app.require_subcommand(0, 1);
+  app.require_subcommand(1);
 
   CLI::App* hermite = app.add_subcommand("hermite", "the four PH quintics for Hermite data, as JSON");
   std::string p0, p5, d0, d5, from, to;
@@ -127,6 +196,17 @@ int main(int argc, char** argv) {
   hermite->add_option("--to", to, "goal pose X,Y,HEADING_DEG");
   hermite->add_option("--c0", c0, "parametric speed at the start (pose form)");
   hermite->add_option("--c5", c5, "parametric speed at the end (pose form)");
+
+  CLI::App* plan = app.add_subcommand("plan", "plan a scenario: certified simultaneous-arrival paths, trajectories");
+  PlanCommand plan_cmd;
+  plan->add_option("SCENARIO", plan_cmd.scenario_path, "scenario JSON (default: the embedded paper scenario)");
+  plan->add_option("--mode", plan_cmd.mode, "paper (the seed paper's stages) or optimal (least common length)")
+      ->check(CLI::IsMember({"paper", "optimal"}));
+  plan->add_option("--output", plan_cmd.output, "output directory (created when missing)");
+  plan->add_option("--speed", plan_cmd.speed, "constant speed of every UAV, units per second");
+  plan->add_option("--dt", plan_cmd.dt, "trajectory time step, seconds");
+  plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures");
+  plan->add_flag("--quiet", plan_cmd.quiet, "no progress on stderr");
 
   CLI::App* verify = app.add_subcommand("verify", "re-check every claim of a plan report against a scenario");
   std::string scenario_path, report_path;
@@ -141,6 +221,7 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
+    if (*plan) return run_plan(plan_cmd);
     if (*verify) return run_verify(scenario_path, report_path, json);
     HermiteData data;
     const bool vector_form = !p0.empty() || !p5.empty() || !d0.empty() || !d5.empty();
@@ -168,5 +249,8 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "phplan: " << e.what() << "\n";
     return 2;
+  } catch (const OutputError& e) {
+    std::cerr << "phplan: " << e.what() << "\n";
+    return 3;
   }
 }

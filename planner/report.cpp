@@ -22,6 +22,9 @@ using ojson = nlohmann::ordered_json;
 // ---------------------------------------------------------------------------------------------
 // Writing
 
+// The exact rational length, rounded to nearest (GMP's get_d truncates).
+double exact_length(const PHQuintic<double>& curve) { return round_to_nearest(curve.convert<Rational>().arc_length()); }
+
 template <class J>
 J number(double x) {
   if (std::isfinite(x)) return J(x);
@@ -77,9 +80,32 @@ J separation_json(const SeparationCertificate& c, const std::optional<std::pair<
 }
 
 template <class J>
+J paper_offset_json(const PaperOffsetReport& p) {
+  J j = J::object();
+  j["offset"] = number<J>(p.offset);
+  j["crosses"] = p.result.crosses;
+  if (p.zone_id) j["zone"] = *p.zone_id;
+  if (p.result.crosses) j["side"] = p.result.side;
+  if (p.result.t) j["t"] = number<J>(*p.result.t);
+  return j;
+}
+
+template <class J>
+J search_json(const SearchReport& s) {
+  J j = J::object();
+  j["grid_points"] = s.grid_points;
+  j["feasible_points"] = s.feasible_points;
+  if (s.feasible_lengths)
+    j["feasible_lengths"] = J::array({number<J>(s.feasible_lengths->first), number<J>(s.feasible_lengths->second)});
+  return j;
+}
+
+template <class J>
 J uav_json(const UavReport& u) {
   J j = J::object();
   j["id"] = u.id;
+  if (u.status) j["status"] = *u.status;
+  if (u.reason) j["reason"] = *u.reason;
   if (u.c0) j["c0"] = number<J>(*u.c0);
   if (u.c5) j["c5"] = number<J>(*u.c5);
   j["start"] = point<J>(u.curve.start());
@@ -92,10 +118,18 @@ J uav_json(const UavReport& u) {
   J bez = J::array();
   for (const auto& p : u.curve.control_points()) bez.push_back(point<J>(p));
   j["bezier"] = std::move(bez);
-  j["length"] = number<J>(u.curve.arc_length());
+  const double length = exact_length(u.curve);
+  j["length"] = number<J>(length);
   if (u.end_error) j["end_error"] = number<J>(*u.end_error);
+  if (u.dubins_length) {
+    j["dubins_length"] = number<J>(*u.dubins_length);
+    j["length_over_dubins"] = number<J>(length / *u.dubins_length);
+  }
+  if (u.common_length_deviation) j["common_length_deviation"] = number<J>(*u.common_length_deviation);
   if (u.curvature) j["curvature"] = curvature_json<J>(*u.curvature);
   if (u.clearance) j["clearance"] = clearance_json<J>(*u.clearance, u.nearest_zone_id);
+  if (u.paper_offset_test) j["paper_offset_test"] = paper_offset_json<J>(*u.paper_offset_test);
+  if (u.search) j["search"] = search_json<J>(*u.search);
   return j;
 }
 
@@ -103,6 +137,7 @@ template <class J>
 J report_json(const PlanReport& r) {
   J j = J::object();
   j["scenario"] = r.scenario;
+  if (r.mode) j["mode"] = *r.mode;
   j["status"] = r.status;
   if (r.reason) j["reason"] = *r.reason;
   if (r.common_length) j["common_length"] = number<J>(*r.common_length);
@@ -203,9 +238,12 @@ SeparationCertificate parse_separation(const json& j, const std::string& p,
 UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   object(j, p);
   keys(j, p, strict,
-       {"id", "c0", "c5", "start", "preimage", "bezier", "length", "end_error", "curvature", "clearance"});
+       {"id", "status", "reason", "c0", "c5", "start", "preimage", "bezier", "length", "end_error", "dubins_length",
+        "length_over_dubins", "common_length_deviation", "curvature", "clearance", "paper_offset_test", "search"});
   UavReport u;
   u.id = string(required(j, p, "id"), member(p, "id"));
+  if (const json* v = optional(j, "status")) u.status = string(*v, member(p, "status"));
+  if (const json* v = optional(j, "reason")) u.reason = string(*v, member(p, "reason"));
   if (const json* v = optional(j, "c0")) u.c0 = finite_number(*v, member(p, "c0"));
   if (const json* v = optional(j, "c5")) u.c5 = finite_number(*v, member(p, "c5"));
   const Complex<double> start = pair(required(j, p, "start"), member(p, "start"));
@@ -230,6 +268,12 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   }
   if (const json* v = optional(j, "length")) real(*v, member(p, "length"));  // derived; checked only
   if (const json* v = optional(j, "end_error")) u.end_error = real(*v, member(p, "end_error"));
+  if (const json* v = optional(j, "dubins_length")) u.dubins_length = real(*v, member(p, "dubins_length"));
+  for (const char* derived : {"length_over_dubins", "common_length_deviation"})
+    if (const json* v = optional(j, derived)) real(*v, member(p, derived));
+  // What the planner saw while searching: informative, not part of the curve's claims.
+  for (const char* informative : {"paper_offset_test", "search"})
+    if (const json* v = optional(j, informative)) object(*v, member(p, informative));
   if (const json* v = optional(j, "curvature")) u.curvature = parse_curvature(*v, member(p, "curvature"), strict);
   if (const json* v = optional(j, "clearance"))
     u.clearance = parse_clearance(*v, member(p, "clearance"), strict, u.nearest_zone_id);
@@ -272,9 +316,10 @@ nlohmann::ordered_json to_ordered_json(const UavReport& uav) { return uav_json<o
 PlanReport parse_report(const nlohmann::json& doc) {
   const std::string root;
   object(doc, root);
-  only_keys(doc, root, {"scenario", "status", "reason", "common_length", "uavs", "separation", "stages"});
+  only_keys(doc, root, {"scenario", "mode", "status", "reason", "common_length", "uavs", "separation", "stages"});
   PlanReport r;
   if (const json* v = optional(doc, "scenario")) r.scenario = string(*v, "scenario");
+  if (const json* v = optional(doc, "mode")) r.mode = string(*v, "mode");
   if (const json* v = optional(doc, "status")) {
     r.status = string(*v, "status");
     if (r.status != "solved" && r.status != "infeasible")

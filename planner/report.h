@@ -10,9 +10,12 @@
 // wherever a bound, length, error or derived coordinate (bezier) is expected; the defining data
 // (start, preimage) and c0, c5 must be finite numbers.
 //
-// Compatible extensions to the spec's shape: curvature and clearance carry `nodes`,
-// `exact_fallback` and (on failure) `witness_t`; separation carries `nodes` and `witness_s`
-// (when known). Absent optionals are omitted, never written as null.
+// Compatible extensions to the spec's shape (docs/formats.md): curvature and clearance carry
+// `nodes`, `exact_fallback` and (on failure) `witness_t`; separation carries `nodes` and
+// `witness_s` (when known); the report carries `mode`; a UAV carries `status`, `reason`,
+// `dubins_length`, `length_over_dubins`, `common_length_deviation`, `paper_offset_test` and
+// `search`. Absent optionals
+// are omitted, never written as null.
 #pragma once
 
 #include "certificates.h"
@@ -29,14 +32,37 @@
 
 namespace phplan {
 
+// What the seed paper's own safety test says of a path (docs/math.md, erratum 4): it is not
+// clearance, and is recorded beside it for comparison.
+struct PaperOffsetReport {
+  OffsetCrossing result;
+  double offset = 0;                      // d_s
+  std::optional<std::string> zone_id;     // the zone whose boundary an offset meets
+};
+
+// How the planner's search saw one UAV: the (c0, c5) grid it certified and the lengths the
+// certified-feasible part of it reaches.
+struct SearchReport {
+  int grid_points = 0;
+  int feasible_points = 0;
+  std::optional<std::pair<double, double>> feasible_lengths;  // [min, max] over feasible points
+};
+
 struct UavReport {
   std::string id;
+  std::optional<std::string> status;  // "solved" or "infeasible" (written by the planner)
+  std::optional<std::string> reason;  // with "infeasible": the constraint that failed, and by how much
   std::optional<double> c0, c5;   // the parametric end speeds the curve was built with
   PHQuintic<double> curve;        // start + preimage: the exact definition of the path
   std::optional<CurvatureCertificate> curvature;
   std::optional<ClearanceCertificate> clearance;
   std::optional<std::string> nearest_zone_id;  // written as clearance.nearest_zone
   std::optional<double> end_error;             // |p5 - goal|, computed
+  std::optional<double> dubins_length;         // the Dubins shortest length for the same poses and rho
+  // (exact length - common_length) / common_length, computed exactly, then rounded.
+  std::optional<double> common_length_deviation;
+  std::optional<PaperOffsetReport> paper_offset_test;
+  std::optional<SearchReport> search;
 };
 
 struct StageReport {
@@ -46,6 +72,7 @@ struct StageReport {
 
 struct PlanReport {
   std::string scenario;
+  std::optional<std::string> mode;    // "paper" or "optimal" (written by the planner)
   std::string status;                 // "solved" or "infeasible"
   std::optional<std::string> reason;  // with "infeasible": the UAV and the constraint not met
   std::optional<double> common_length;

@@ -12,10 +12,30 @@ function(phplan_cli_test name code pattern)
 endfunction()
 set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 phplan_cli_test(version 0 "phplan [0-9]+\\.[0-9]+\\.[0-9]+" --version)
-phplan_cli_test(default_job 0 "\"chosen\"")
+phplan_cli_test(no_subcommand 2 "subcommand")
+phplan_cli_test(hermite_default 0 "\"chosen\"" hermite)
 phplan_cli_test(hermite_bad_number 2 "--p0: expected 2" hermite --p0 1,x --p5 0,0 --d0 1,0 --d5 1,0)
 phplan_cli_test(hermite_degenerate 2 "p5: equals p0" hermite --p0 1,1 --p5 1,1 --d0 1,0 --d5 1,0)
 phplan_cli_test(verify_foreign_ok 0 "all claims hold" verify ${data}/gentle-scenario.json ${data}/gentle-report-foreign.json)
 phplan_cli_test(verify_claim_fails_json 1 "\"certified\": false" verify ${data}/tight-scenario.json ${data}/gentle-report-foreign.json --json)
 phplan_cli_test(verify_unknown_key 2 "uavs\\[0\\]\\.goal\\.heading_dg: unknown key" verify ${data}/typo-scenario.json ${data}/gentle-report-foreign.json)
 phplan_cli_test(verify_missing_file 2 "no-such-report\\.json" verify ${data}/gentle-scenario.json ${data}/no-such-report.json)
+
+# `phplan plan` end to end: what it leaves in the output directory for each outcome.
+function(phplan_plan_test name code)
+  cmake_parse_arguments(ARG "NOTHING;VERIFY" "OUTPUT" "FILES;ARGS" ${ARGN})
+  add_test(NAME cli.plan.${name}
+           COMMAND ${CMAKE_COMMAND} -DPHPLAN=$<TARGET_FILE:phplan> "-DARGS=${ARG_ARGS}"
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/plan-${name} -DEXPECT_CODE=${code} "-DEXPECT_OUTPUT=${ARG_OUTPUT}"
+                   "-DEXPECT_FILES=${ARG_FILES}" -DEXPECT_NOTHING=${ARG_NOTHING} -DVERIFY=${ARG_VERIFY}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_plan.cmake)
+endfunction()
+phplan_plan_test(default_optimal 0 VERIFY FILES report.json scenario.json UAV1.csv UAV2.csv OUTPUT "solved, common length")
+phplan_plan_test(default_paper 0 VERIFY ARGS --mode paper --quiet FILES report.json scenario.json UAV1.csv UAV2.csv)
+phplan_plan_test(sample 0 VERIFY ARGS ${data}/two-uav-sample.json --quiet FILES report.json UAV1.csv UAV2.csv)
+phplan_plan_test(infeasible 1 ARGS ${data}/tight-scenario.json FILES report.json scenario.json OUTPUT "infeasible")
+phplan_plan_test(bad_scenario 2 NOTHING ARGS ${data}/typo-scenario.json OUTPUT "uavs\\[0\\]\\.goal\\.heading_dg: unknown key")
+phplan_plan_test(missing_scenario 2 NOTHING ARGS ${data}/no-such-scenario.json OUTPUT "no-such-scenario\\.json")
+phplan_plan_test(bad_mode 2 NOTHING ARGS --mode best)
+phplan_plan_test(bad_dt 2 NOTHING ARGS --dt 0 OUTPUT "--dt")
+phplan_plan_test(bad_speed 2 NOTHING ARGS --speed nan OUTPUT "--speed")

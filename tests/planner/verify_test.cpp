@@ -64,7 +64,11 @@ TEST(Verify, SampleScenarioInitialPathsFailAsInThePaper) {
   PlanReport r;
   for (const UavSpec& u : s.uavs) {
     const double c = std::hypot(u.goal.x - u.start.x, u.goal.y - u.start.y);
-    r.uavs.push_back({u.id, c, c, hermite_least_energy(pose_hermite(u.start, u.goal, c, c)), {}, {}, {}, {}});
+    UavReport entry;
+    entry.id = u.id;
+    entry.c0 = entry.c5 = c;
+    entry.curve = hermite_least_energy(pose_hermite(u.start, u.goal, c, c));
+    r.uavs.push_back(entry);
   }
   const Verification v = verify_report(s, r);
   EXPECT_FALSE(v.ok());

@@ -1,0 +1,34 @@
+// Certified separation across a fleet flying at the same constant speed: every pair must keep
+// `required` apart at every instant (equal arc length). A broad phase over the paths' boxes
+// (sort and sweep) leaves only the pairs whose boxes come that close to the exact certificate,
+// so the cost grows with the pairs that are near, not with all N(N-1)/2.
+#pragma once
+
+#include "certificates.h"
+#include "ph_quintic.h"
+
+#include <array>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace phplan {
+
+struct FleetSeparation {
+  // Pairs (i < j) for which separation >= required is not certified.
+  std::vector<std::pair<int, int>> failing;
+  // The certificate of the pair attaining the fleet's minimum separation: its enclosure is of
+  // the minimum over all pairs (every pair not certified individually has a box distance at
+  // least its upper end).
+  std::optional<SeparationCertificate> tightest;
+  std::pair<int, int> tightest_pair{-1, -1};
+  long exact_pairs = 0;  // pairs that needed the certificate (the rest: boxes far enough apart)
+};
+
+FleetSeparation check_separation(const std::vector<PHQuintic<double>>& paths, double required);
+
+// The broad phase: pairs (i < j) whose boxes {xmin, ymin, xmax, ymax} are less than
+// `threshold` apart (a certain lower bound on the distance of what they hold), by sort and sweep.
+std::vector<std::pair<int, int>> close_pairs(const std::vector<std::array<double, 4>>& boxes, double threshold);
+
+}  // namespace phplan

@@ -1,0 +1,88 @@
+#include "path_search.h"
+
+#include "plan.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace phplan {
+
+std::optional<Candidate> solve_length(const UavProblem& problem, const Candidate& a, const Candidate& b,
+                                      double target) {
+  const double tol = kCommonLengthTolerance * target;
+  const auto at = [&](double lambda) {
+    return problem.build_on_branch(std::exp(std::log(a.c0) + lambda * (std::log(b.c0) - std::log(a.c0))),
+                                   std::exp(std::log(a.c5) + lambda * (std::log(b.c5) - std::log(a.c5))), a.branch);
+  };
+  const std::optional<Candidate> hi = at(1);
+  if (!hi) return std::nullopt;
+  double l_lo = 0, l_hi = 1, f_lo = a.length - target, f_hi = hi->length - target;
+  if (std::abs(f_lo) <= tol) return a;
+  if (std::abs(f_hi) <= tol) return hi;
+  if (f_lo * f_hi > 0) return std::nullopt;
+  int kept = 0;  // Illinois: -1 / +1 when the last step replaced the low / high end
+  for (int it = 0; it < 100; ++it) {
+    double lambda = (l_lo * f_hi - l_hi * f_lo) / (f_hi - f_lo);
+    if (!(lambda > l_lo && lambda < l_hi) || it % 8 == 7) lambda = 0.5 * (l_lo + l_hi);  // keep shrinking
+    if (!(lambda > l_lo && lambda < l_hi)) break;  // the bracket is down to rounding
+    const auto c = at(lambda);
+    if (!c) return std::nullopt;
+    const double f = c->length - target;
+    if (std::abs(f) <= tol) return c;
+    if ((f < 0) == (f_lo < 0)) {
+      l_lo = lambda, f_lo = f;
+      if (kept == -1) f_hi /= 2;  // the high end stayed twice: pull the secant towards it
+      kept = -1;
+    } else {
+      l_hi = lambda, f_hi = f;
+      if (kept == 1) f_lo /= 2;
+      kept = 1;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<Candidate> nearest_ring(const UavProblem& problem, const Candidate& from, double ratio, double lo,
+                                    double hi, const std::function<bool(const Candidate&)>& accept) {
+  const double step = std::log(ratio);
+  const auto speed = [&](double c, int i) { return c * std::exp(step * i); };
+  const auto inside = [&](double c) { return c >= lo && c <= hi; };
+  for (int k = 1;; ++k) {
+    std::vector<Candidate> passing;
+    bool any_inside = false;
+    for (int i = -k; i <= k; ++i)
+      for (int j = -k; j <= k; ++j) {
+        if (std::max(std::abs(i), std::abs(j)) != k) continue;
+        const double c0 = speed(from.c0, i), c5 = speed(from.c5, j);
+        if (!inside(c0) || !inside(c5)) continue;
+        any_inside = true;
+        if (const auto c = problem.build(c0, c5); c && accept(*c)) passing.push_back(*c);
+      }
+    if (!passing.empty()) {
+      std::stable_sort(passing.begin(), passing.end(),
+                       [](const Candidate& a, const Candidate& b) { return a.length < b.length; });
+      return passing;
+    }
+    if (!any_inside) return {};
+  }
+}
+
+Candidate shorten(const UavProblem& problem, Candidate best, double step, double min_step,
+                  const std::function<bool(const Candidate&)>& accept) {
+  static constexpr int kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+  while (step >= min_step) {
+    bool moved = false;
+    for (const auto& d : kDirections) {
+      const auto c = problem.build(best.c0 * std::exp(step * d[0]), best.c5 * std::exp(step * d[1]));
+      if (c && c->length < best.length && accept(*c)) {
+        best = *c;
+        moved = true;
+        break;
+      }
+    }
+    if (!moved) step /= 2;
+  }
+  return best;
+}
+
+}  // namespace phplan

@@ -1,0 +1,48 @@
+#include "plan.h"
+
+#include "plan_stages.h"
+
+namespace phplan {
+
+const char* to_string(PlanMode mode) { return mode == PlanMode::paper ? "paper" : "optimal"; }
+
+void progress(const PlanOptions& options, const std::string& line) {
+  if (options.progress) options.progress(line);
+}
+
+void finalize_status(PlanReport& report) {
+  for (UavReport& u : report.uavs)
+    if (u.status == "solved" && !certificates_hold(u)) {
+      u.status = "infeasible";
+      u.reason = u.id + ": " + violation(u);
+    }
+  std::string reasons;
+  for (const UavReport& u : report.uavs)
+    if (u.status == "infeasible") reasons += (reasons.empty() ? "" : "; ") + u.reason.value_or(u.id);
+  if (reasons.empty() && report.separation && !report.separation->certified) {
+    report.status = "infeasible";
+    if (!report.reason) report.reason = "separation not certified";
+  }
+  if (!reasons.empty()) {
+    report.status = "infeasible";
+    report.reason = report.reason ? *report.reason + "; " + reasons : reasons;
+  }
+  if (report.status != "solved") {
+    report.common_length.reset();
+    return;
+  }
+  const Rational common(*report.common_length);
+  for (UavReport& u : report.uavs)
+    u.common_length_deviation = round_to_nearest(Rational((u.curve.convert<Rational>().arc_length() - common) / common));
+}
+
+PlanReport plan_scenario(const Scenario& scenario, const PlanOptions& options) {
+  const ZoneIndex zones(scenario.zones);
+  std::vector<UavProblem> problems;
+  for (std::size_t i = 0; i < scenario.uavs.size(); ++i)
+    problems.emplace_back(scenario.uavs[i], zones, "uavs[" + std::to_string(i) + "]");
+  return options.mode == PlanMode::paper ? plan_paper(scenario, problems, options)
+                                         : plan_optimal(scenario, problems, options);
+}
+
+}  // namespace phplan

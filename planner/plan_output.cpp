@@ -1,0 +1,36 @@
+#include "plan_output.h"
+
+#include "trajectory.h"
+
+#include <cmath>
+#include <filesystem>
+#include <system_error>
+
+namespace phplan {
+
+PlanOutputs compose_outputs(const PlanReport& report, std::string_view scenario_text, double speed, double dt) {
+  if (!(std::isfinite(speed) && speed > 0)) throw InputError("--speed", "expected a finite number > 0");
+  if (!(std::isfinite(dt) && dt > 0)) throw InputError("--dt", "expected a finite number > 0");
+  PlanOutputs out;
+  out.files.emplace_back("report.json", to_ordered_json(report).dump(2) + "\n");
+  out.files.emplace_back("scenario.json", std::string(scenario_text));
+  if (report.status != "solved") return out;  // no trajectory a controller could mistake for a plan
+  for (const UavReport& u : report.uavs) {
+    const double rows = u.curve.arc_length() / (speed * dt);
+    if (!(rows <= kMaxTrajectoryRows))
+      throw InputError("--dt", "UAV \"" + u.id + "\"'s trajectory would have " + std::to_string(rows) +
+                                   " rows (more than " + std::to_string(kMaxTrajectoryRows) +
+                                   "); choose a larger --dt or --speed");
+    out.files.emplace_back(u.id + ".csv", trajectory_csv(u.curve, speed, dt));
+  }
+  return out;
+}
+
+void write_outputs(const std::string& dir, const PlanOutputs& outputs) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw OutputError(dir + ": cannot create the output directory: " + ec.message());
+  for (const auto& [name, text] : outputs.files) write_text_file_atomically((std::filesystem::path(dir) / name).string(), text);
+}
+
+}  // namespace phplan
