@@ -1,0 +1,89 @@
+// Planner scaling: plan time for fleets of N = 2 ... 256 UAVs and M = 0 ... 200 zones on random
+// planted-feasible scenarios (experiments/planted_fleet.h), and per UAV how many certified
+// clearance checks of its final path a plan costs. After the runs a table gives the log-log
+// slopes (goals: <= 1.1 in N, <= 0.5 in M).
+#include "planted_fleet.h"
+#include "plan.h"
+#include "zone_index.h"
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace {
+
+using namespace phplan;
+
+struct Timing {
+  double plan_seconds = 0, clearance_seconds = 0;
+  int uavs = 0;
+  bool solved = false;
+};
+std::map<std::pair<int, int>, Timing> g_timings;
+
+void BM_Plan(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
+  const bench::PlantedFleet planted = bench::planted_fleet(n, m, 1234u + static_cast<unsigned>(m));
+  const Scenario& s = planted.scenario;
+  PlanReport report;
+  for (auto _ : state) report = plan_scenario(s, {PlanMode::optimal, {}});
+  Timing t;
+  t.uavs = n;
+  t.solved = report.status == "solved";
+  // One certified clearance check per final path, timed the same way.
+  const ZoneIndex index(s.zones);
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < report.uavs.size(); ++i)
+    benchmark::DoNotOptimize(certify_clearance_indexed(report.uavs[i].curve, index, s.uavs[i].safety_margin));
+  t.clearance_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / n;
+  state.counters["solved"] = t.solved;
+  state.counters["over_planted"] = report.common_length ? *report.common_length / planted.planted_length : 0;
+  state.counters["zones"] = static_cast<double>(s.zones.size());
+  g_timings[{n, m}] = t;
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  for (int n = 2; n <= 256; n *= 2) b->Args({n, 0});
+  for (int m : {10, 20, 50, 100, 200}) b->Args({8, m});
+}
+BENCHMARK(BM_Plan)->Apply(sizes)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Captures each run's real time for the table.
+class TableReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      const auto args = r.benchmark_name();
+      int n = 0, m = 0;
+      if (std::sscanf(args.c_str(), "BM_Plan/%d/%d", &n, &m) == 2) g_timings[{n, m}].plan_seconds = r.GetAdjustedRealTime() / 1e3;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+};
+
+void print_table() {
+  std::printf("\n%6s %6s %12s %14s %22s %8s\n", "N", "M", "plan [s]", "per UAV [ms]", "clearance checks/UAV", "solved");
+  for (const auto& [key, t] : g_timings)
+    std::printf("%6d %6d %12.3f %14.2f %22.0f %8s\n", key.first, key.second, t.plan_seconds,
+                1e3 * t.plan_seconds / key.first, t.plan_seconds / key.first / t.clearance_seconds, t.solved ? "yes" : "NO");
+  const auto slope = [](double x0, double y0, double x1, double y1) { return std::log(y1 / y0) / std::log(x1 / x0); };
+  const Timing& n2 = g_timings[{2, 0}];
+  const Timing& n256 = g_timings[{256, 0}];
+  const Timing& m10 = g_timings[{8, 10}];
+  const Timing& m200 = g_timings[{8, 200}];
+  std::printf("log-log slope in N (2 -> 256, M = 0): %.3f (goal <= 1.1)\n", slope(2, n2.plan_seconds, 256, n256.plan_seconds));
+  std::printf("log-log slope in M (10 -> 200, N = 8): %.3f (goal <= 0.5)\n", slope(10, m10.plan_seconds, 200, m200.plan_seconds));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  TableReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  print_table();
+  benchmark::Shutdown();
+}
