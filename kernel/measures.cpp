@@ -47,7 +47,7 @@ ArcLengthInverse::ArcLengthInverse(const PHQuintic<double>& curve) {
     power_[i] = {hi, Rational(a[i] - Rational(hi)).get_d()};
   }
   for (std::size_t i = 0; i < speed_.size(); ++i) speed_[i] = Rational((i + 1) * a[i + 1]).get_d();
-  length_ = exact.arc_length().get_d();
+  length_ = round_to_nearest(exact.arc_length());
 }
 
 // Compensated Horner (error-free products by fma, sums by TwoSum), then the subtraction of s.

@@ -14,6 +14,7 @@ add_library(phplan_planner STATIC
   uav_problem.cpp
   path_search.cpp
   fleet_separation.cpp
+  common_length.cpp
   optimal_planner.cpp
   paper_pipeline.cpp
   plan.cpp

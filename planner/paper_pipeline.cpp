@@ -1,7 +1,7 @@
 // Paper mode: the seed paper's pipeline, stage by stage (initial -> curvature -> safety ->
 // equal length to the longest), each stage's paths and certificates recorded, and the paper's
 // own offset test beside true clearance.
-#include "fleet_separation.h"
+#include "common_length.h"
 #include "path_search.h"
 #include "plan_stages.h"
 
@@ -94,47 +94,35 @@ PlanReport plan_paper(const Scenario& scenario, const std::vector<UavProblem>& p
     record(name);
   }
 
-  // Equal length: every path lengthened to the longest (the reference path).
+  // Equal length: every path lengthened to the longest (the reference path), from its safety
+  // stage speeds. The paper has no separation step: where the scenario requires separation and
+  // the paths of the reference length cannot be certified apart, the common length is raised.
   double reference = 0;
   for (const Candidate& c : current) reference = std::max(reference, c.length);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (std::abs(current[i].length - reference) <= kCommonLengthTolerance * reference) continue;
-    const UavProblem& p = problems[i];
-    const auto [lo, hi] = search_range(i);
-    const auto longer = nearest_ring(p, current[i], kStep, lo, hi,
-                                     [&](const Candidate& c) { return c.length >= reference && p.feasible(c); });
-    std::optional<Candidate> solved;
-    for (const Candidate& b : longer)
-      if (auto c = solve_length(p, current[i], b, reference); c && p.feasible(*c)) {
-        solved = c;
-        break;
-      }
-    if (!solved) {
-      record("equal_length");
-      return fail(i, "cannot be lengthened to the reference length " + number(reference) + " within its constraints");
-    }
-    current[i] = *solved;
+  std::vector<LengthAnchors> anchors;
+  for (const Candidate& c : current) anchors.push_back({c, {}});
+  const CommonLength common = find_common_length(problems, anchors, reference, scenario.separation, options, "paper");
+  if (!common.short_of.empty()) {
+    record("equal_length");
+    return fail(common.short_of.front(), "cannot be lengthened to the common length " + number(common.length) +
+                                             " within its constraints");
   }
+  for (std::size_t i = 0; i < n; ++i) current[i] = common.path(i);
   record("equal_length");
   report.uavs = report.stages.back().uavs;
   for (UavReport& u : report.uavs) u.status = "solved";
   report.status = "solved";
-  report.common_length = reference;
-  // The paper does not consider separation; the scenario may still require it.
-  if (scenario.separation > 0) {
-    std::vector<PHQuintic<double>> paths;
-    for (const Candidate& c : current) paths.push_back(c.curve);
-    const FleetSeparation sep = check_separation(paths, scenario.separation);
-    if (sep.tightest) {
-      report.separation = *sep.tightest;
-      report.separation_pair = {problems[sep.tightest_pair.first].spec().id, problems[sep.tightest_pair.second].spec().id};
-    }
-    if (!sep.failing.empty()) {
-      const auto [a, b] = sep.failing.front();
-      report.status = "infeasible";
-      report.reason = problems[a].spec().id + "/" + problems[b].spec().id + ": separation " +
-                      number(scenario.separation) + " not certified (the paper's pipeline does not consider it)";
-    }
+  report.common_length = common.length;
+  if (common.separation.tightest) {
+    report.separation = *common.separation.tightest;
+    report.separation_pair = {problems[common.separation.tightest_pair.first].spec().id,
+                              problems[common.separation.tightest_pair.second].spec().id};
+  }
+  if (!common.separation.failing.empty()) {
+    const auto [a, b] = common.separation.failing.front();
+    report.status = "infeasible";
+    report.reason = problems[a].spec().id + "/" + problems[b].spec().id + ": separation " + number(scenario.separation) +
+                    " not certified at any tried common length (up to " + number(common.length) + ")";
   }
   finalize_status(report);
   return report;

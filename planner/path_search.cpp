@@ -67,9 +67,32 @@ std::vector<Candidate> nearest_ring(const UavProblem& problem, const Candidate& 
   }
 }
 
+namespace {
+constexpr int kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+}  // namespace
+
+std::optional<Candidate> climb_clearance(const UavProblem& problem, const Candidate& start, double step) {
+  Candidate best = start;
+  double height = problem.clearance_estimate(best);
+  for (int moves = 0; step >= 1e-3 && moves < 200; ++moves) {
+    std::optional<Candidate> next;
+    double next_height = height;
+    for (const auto& d : kDirections) {
+      const auto c = problem.build(best.c0 * std::exp(step * d[0]), best.c5 * std::exp(step * d[1]));
+      if (!c || !problem.curvature_holds(*c)) continue;
+      const double h = problem.clearance_estimate(*c);
+      if (h > next_height) { next = c; next_height = h; }
+    }
+    if (!next) { step /= 2; continue; }
+    best = *next;
+    height = next_height;
+    if (height >= problem.spec().safety_margin && problem.clearance_holds(best)) return best;
+  }
+  return std::nullopt;
+}
+
 Candidate shorten(const UavProblem& problem, Candidate best, double step, double min_step,
                   const std::function<bool(const Candidate&)>& accept) {
-  static constexpr int kDirections[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
   while (step >= min_step) {
     bool moved = false;
     for (const auto& d : kDirections) {

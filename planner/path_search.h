@@ -29,4 +29,9 @@ std::vector<Candidate> nearest_ring(const UavProblem& problem, const Candidate& 
 Candidate shorten(const UavProblem& problem, Candidate best, double step, double min_step,
                   const std::function<bool(const Candidate&)>& accept);
 
+// A compass ascent in log space of the clearance estimate (UavProblem::clearance_estimate),
+// keeping the curvature bound, from `start` until a certified-feasible candidate is reached;
+// steps from `step` down to 1e-3. nullopt when the climb stalls below the margin.
+std::optional<Candidate> climb_clearance(const UavProblem& problem, const Candidate& start, double step);
+
 }  // namespace phplan

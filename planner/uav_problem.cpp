@@ -48,6 +48,14 @@ bool UavProblem::clearance_holds(const Candidate& c) const {
   return phplan::clearance_holds(c.curve, zones_, spec_.safety_margin);
 }
 
+double UavProblem::clearance_estimate(const Candidate& c) const {
+  const double cap = spec_.safety_margin + 1;
+  std::vector<Zone> near;
+  for (int k : zones_.near(curve_box(c.curve), cap)) near.push_back(zones_.zones()[k]);
+  if (near.empty()) return cap;
+  return std::min(cap, certify_clearance(c.curve, near, cap, 1e-3).lower);
+}
+
 UavReport UavProblem::certify(const Candidate& c, const std::vector<std::string>& zone_ids, bool with_paper_test) const {
   UavReport u;
   u.id = spec_.id;

@@ -42,6 +42,9 @@ class UavProblem {
   bool curvature_holds(const Candidate& c) const;
   bool clearance_holds(const Candidate& c) const;
   bool feasible(const Candidate& c) const { return curvature_holds(c) && clearance_holds(c); }
+  // A lower bound of the signed clearance, capped at the safety margin plus one (only zones that
+  // can come nearer count) and accurate to 1e-3: a search objective, not a certificate.
+  double clearance_estimate(const Candidate& c) const;
 
   // The report entry: certificates with their 1e-9 enclosures, end error, the Dubins length;
   // the paper's offset test too when asked. status/reason are the caller's.

@@ -215,7 +215,11 @@ TEST(Report, SpecShape) {
   const auto cps = r.uavs[0].curve.control_points();
   ASSERT_EQ(u["bezier"].size(), 6u);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(u["bezier"][i], json::array({cps[i].re, cps[i].im}));
-  EXPECT_EQ(u["length"].get<double>(), r.uavs[0].curve.arc_length());
+  // The exact rational length, rounded to nearest: within half an ulp of it.
+  const Rational exact = r.uavs[0].curve.convert<Rational>().arc_length();
+  const double written = u["length"].get<double>();
+  EXPECT_LE(abs(Rational(Rational(written) - exact)), abs(Rational(Rational(std::nextafter(written, 0.0)) - exact)));
+  EXPECT_LE(abs(Rational(Rational(written) - exact)), abs(Rational(Rational(std::nextafter(written, 1e300)) - exact)));
   for (const char* k : {"lower", "upper", "limit", "certified", "nodes"}) EXPECT_TRUE(u["curvature"].contains(k)) << k;
   EXPECT_FALSE(u["curvature"].contains("witness_t"));  // only when present
   for (const char* k : {"lower", "upper", "required", "nearest_zone", "certified", "witness_t", "nodes"})

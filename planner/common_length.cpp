@@ -1,0 +1,195 @@
+#include "common_length.h"
+
+#include "measures.h"
+#include "path_search.h"
+#include "plan_stages.h"
+#include "zone_index.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace phplan {
+namespace {
+
+// Solving a UAV to a length: anchors tried, rays followed from each (log steps doubling from
+// kRayStep up to kRayReach), alternatives kept when this far apart in log (c0, c5).
+constexpr int kAnchors = 12;
+constexpr double kRayStep = 0.05, kRayReach = 4;
+constexpr double kDistinct = 0.15;
+// Alternatives kept per UAV for separation, samples per path when choosing among them.
+constexpr int kAlternatives = 8;
+constexpr int kSeparationSamples = 256;
+// Raising the common length: steps, their ratio, bisections after the first success.
+constexpr int kLengthenings = 6;
+constexpr double kLengthening = 1.03;
+constexpr int kRefinements = 4;
+
+// Positions at equal arc-length steps: only to choose among alternatives (the choice is then
+// certified).
+std::vector<Complex<double>> sampled_positions(const PHQuintic<double>& curve) {
+  const ArcLengthInverse inverse(curve);
+  std::vector<Complex<double>> out;
+  for (int k = 0; k <= kSeparationSamples; ++k)
+    out.push_back(curve.point(inverse(std::min(inverse.length(), inverse.length() * k / kSeparationSamples))));
+  return out;
+}
+
+double sampled_distance(const std::vector<Complex<double>>& a, const std::vector<Complex<double>>& b) {
+  double d = INFINITY;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) d = std::min(d, std::hypot(a[k].re - b[k].re, a[k].im - b[k].im));
+  return d;
+}
+
+// For each UAV, the alternative that keeps farthest (sampled) from its neighbours' choices,
+// a few sweeps over the fleet; neighbours are the UAVs whose alternatives' boxes come within
+// `required`.
+struct SeparatedChoice {
+  std::vector<std::size_t> chosen;
+  // A pair whose chosen paths come closer than `required` at a sampled instant: certain to
+  // fail (up to the rounding of the samples), so not worth certifying.
+  std::optional<std::pair<int, int>> sampled_conflict;
+};
+
+SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alternatives, double required) {
+  const std::size_t n = alternatives.size();
+  std::vector<std::array<double, 4>> boxes(n);
+  std::vector<std::vector<std::vector<Complex<double>>>> samples(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    boxes[i] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (const Candidate& c : alternatives[i]) {
+      const auto b = curve_box(c.curve);
+      boxes[i] = {std::min(boxes[i][0], b[0]), std::min(boxes[i][1], b[1]), std::max(boxes[i][2], b[2]),
+                  std::max(boxes[i][3], b[3])};
+    }
+  }
+  std::vector<std::vector<std::size_t>> neighbours(n);
+  for (const auto& [i, j] : close_pairs(boxes, required)) {
+    neighbours[i].push_back(j);
+    neighbours[j].push_back(i);
+  }
+  std::vector<std::size_t> chosen(n, 0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!neighbours[i].empty())
+      for (const Candidate& c : alternatives[i]) samples[i].push_back(sampled_positions(c.curve));
+  for (int sweep = 0; sweep < 3; ++sweep)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (neighbours[i].empty()) continue;
+      double best = -1;
+      for (std::size_t a = 0; a < alternatives[i].size(); ++a) {
+        double worst = INFINITY;
+        for (std::size_t j : neighbours[i]) worst = std::min(worst, sampled_distance(samples[i][a], samples[j][chosen[j]]));
+        // Enough room is enough: prefer the earlier (shorter-search) alternative among those.
+        const double score = std::min(worst, 2 * required);
+        if (score > best) { best = score; chosen[i] = a; }
+      }
+    }
+  SeparatedChoice out{chosen, std::nullopt};
+  for (std::size_t i = 0; i < n && !out.sampled_conflict; ++i)
+    for (std::size_t j : neighbours[i])
+      if (sampled_distance(samples[i][chosen[i]], samples[j][chosen[j]]) < required * (1 - 1e-9)) {
+        out.sampled_conflict = std::make_pair(static_cast<int>(std::min(i, j)), static_cast<int>(std::max(i, j)));
+        break;
+      }
+  return out;
+}
+
+}  // namespace
+
+// Up to `count` feasible paths of length `target` (to kCommonLengthTolerance), spread over the
+// feasible set (alternatives for separation conflicts). From feasible anchors no longer than
+// target (the shortest path first, then the grid's, longest first), rays in log (c0, c5) on
+// the anchor's Hermite branch are followed until the length passes target, and the crossing
+// is solved; each solution is re-decided.
+std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& map, double target, int count) {
+  std::vector<Candidate> out;
+  if (map.shortest.length > target * (1 + kCommonLengthTolerance)) return out;
+  const auto log_distance = [](const Candidate& a, const Candidate& b) {
+    return std::hypot(std::log(a.c0 / b.c0), std::log(a.c5 / b.c5));
+  };
+  const auto distinct = [&](const Candidate& c) {
+    for (const Candidate& o : out)
+      if (log_distance(c, o) < kDistinct) return false;
+    return true;
+  };
+  std::vector<Candidate> anchors{map.shortest};
+  for (const Candidate& c : map.feasible)
+    if (c.length <= target) anchors.push_back(c);
+  std::stable_sort(anchors.begin() + 1, anchors.end(), [](const Candidate& a, const Candidate& b) { return a.length > b.length; });
+  // Both speeds up first (the paper's way of lengthening), then one, then against each other.
+  static constexpr int kRays[8][2] = {{1, 1}, {1, 0}, {0, 1}, {1, -1}, {-1, 1}, {-1, 0}, {0, -1}, {-1, -1}};
+  int anchors_tried = 0;
+  for (const Candidate& a : anchors) {
+    if (static_cast<int>(out.size()) >= count || anchors_tried++ >= kAnchors) break;
+    if (std::abs(a.length - target) <= kCommonLengthTolerance * target) {
+      if (distinct(a)) out.push_back(a);
+      continue;
+    }
+    for (const auto& ray : kRays) {
+      if (static_cast<int>(out.size()) >= count) break;
+      std::optional<Candidate> far;
+      for (double h = kRayStep; h <= kRayReach && !(far && far->length >= target); h *= 2)
+        far = problem.build_on_branch(a.c0 * std::exp(h * ray[0]), a.c5 * std::exp(h * ray[1]), a.branch);
+      if (!far || far->length < target) continue;
+      const auto c = solve_length(problem, a, *far, target);
+      if (c && distinct(*c) && problem.feasible(*c)) out.push_back(*c);
+    }
+  }
+  return out;
+}
+
+CommonLength find_common_length(const std::vector<UavProblem>& problems, const std::vector<LengthAnchors>& anchors,
+                                double least, double separation, const PlanOptions& options, const char* mode) {
+  const std::size_t n = problems.size();
+  // One common length tried: every UAV solved to it, then separation chosen and certified.
+  const auto attempt = [&](double length) {
+    CommonLength a;
+    a.length = length;
+    a.alternatives.resize(n);
+    a.chosen.assign(n, 0);
+    std::string ids;
+    for (std::size_t i = 0; i < n; ++i) {
+      a.alternatives[i] = solve_to(problems[i], anchors[i], length, separation > 0 ? kAlternatives : 1);
+      if (a.alternatives[i].empty()) {
+        a.short_of.push_back(i);
+        ids += (ids.empty() ? "" : ", ") + problems[i].spec().id;
+      }
+    }
+    if (!a.short_of.empty())
+      progress(options, std::string(mode) + ": length " + std::to_string(length) + ": no feasible path of this length for " + ids);
+    if (!a.short_of.empty() || !(separation > 0)) return a;
+    const SeparatedChoice choice = choose_separated(a.alternatives, separation);
+    a.chosen = choice.chosen;
+    if (choice.sampled_conflict) {
+      a.separation.failing = {*choice.sampled_conflict};
+    } else {
+      std::vector<PHQuintic<double>> paths;
+      for (std::size_t i = 0; i < n; ++i) paths.push_back(a.path(i).curve);
+      a.separation = check_separation(paths, separation);
+    }
+    if (!a.separation.failing.empty()) {
+      const auto [p, q] = a.separation.failing.front();
+      progress(options, std::string(mode) + ": length " + std::to_string(length) + ": separation " +
+                            problems[p].spec().id + "/" + problems[q].spec().id + " not certified");
+    }
+    return a;
+  };
+
+  CommonLength best = attempt(least);
+  if (best.ok()) return best;
+  double failed = least;
+  for (int round = 1; round <= kLengthenings; ++round) {
+    CommonLength next = attempt(least * std::pow(kLengthening, round));
+    const bool ok = next.ok();
+    if (ok || round == kLengthenings) best = std::move(next);
+    if (ok) break;
+    failed = next.length;
+  }
+  for (int k = 0; best.ok() && k < kRefinements; ++k) {
+    CommonLength mid = attempt(0.5 * (failed + best.length));
+    if (mid.ok()) best = std::move(mid);
+    else failed = mid.length;
+  }
+  return best;
+}
+
+}  // namespace phplan

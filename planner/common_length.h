@@ -1,0 +1,42 @@
+// The common length of a fleet, shared by the planner's modes: every UAV solved to one length
+// (equal length = simultaneous arrival at equal speed), separation chosen among each UAV's
+// alternatives of that length and certified, and the length raised until it all holds.
+#pragma once
+
+#include "fleet_separation.h"
+#include "plan.h"
+#include "uav_problem.h"
+
+#include <optional>
+#include <vector>
+
+namespace phplan {
+
+// Where a UAV's paths of a given length are sought from: a feasible path no longer than it
+// (the shortest known), and other feasible paths (e.g. a grid's).
+struct LengthAnchors {
+  Candidate shortest;
+  std::vector<Candidate> feasible;
+};
+
+// Up to `count` feasible paths of length `target` (to kCommonLengthTolerance), spread apart.
+std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& anchors, double target, int count);
+
+struct CommonLength {
+  double length = 0;
+  std::vector<std::vector<Candidate>> alternatives;  // per UAV, paths of this length
+  std::vector<std::size_t> chosen;                   // per UAV, the alternative flown
+  FleetSeparation separation;                        // of the chosen paths (when required)
+  std::vector<std::size_t> short_of;                 // UAVs with no feasible path of this length
+  bool ok() const { return short_of.empty() && separation.failing.empty(); }
+  const Candidate& path(std::size_t i) const { return alternatives[i][chosen[i]]; }
+};
+
+// From `least` (the shortest length every UAV can fly) up: `least` itself, then 3 % longer up to
+// six times, then bisection between the last failure and the first success. Feasibility is not
+// monotone in the length, so this finds a short working length, not always the least. When no
+// length works, the last attempt is returned (ok() false says why).
+CommonLength find_common_length(const std::vector<UavProblem>& problems, const std::vector<LengthAnchors>& anchors,
+                                double least, double separation, const PlanOptions& options, const char* mode);
+
+}  // namespace phplan
