@@ -42,18 +42,25 @@ struct CurvatureDecision {
 };
 CurvatureDecision decide_curvature(const PHQuintic<double>& curve, double kappa_max);
 
+// sd(q, zone) is the signed distance of ../shared/spec/scenario.md: the distance from q to the
+// closed zone when q is outside, 0 on its boundary, minus the distance to the boundary (the
+// depth) when q is inside.
 struct ClearanceCertificate {
-  bool certified = false;        // proven: dist(r(t), zone) >= required for all t, all zones
-  double lower = 0, upper = 0;   // lower <= min_{t, zone} dist(r(t), zone) <= upper
+  bool certified = false;        // proven: sd(r(t), zone) >= required for all t, all zones
+  double lower = 0, upper = 0;   // lower <= min_{t, zone} sd(r(t), zone) <= upper (< 0: enters)
   double required = 0;
   int nearest_zone = -1;         // index of the zone attaining `upper` (-1: no zones)
-  std::optional<double> witness_t;  // on failure: dist(r(witness_t), zone) < required, proven
+  std::optional<double> witness_t;  // on failure: sd(r(witness_t), zone) < required, proven
   std::optional<std::string> witness_exact;  // as for CurvatureCertificate
   long nodes = 0;
   bool exact_fallback = false;
 };
 
-// With no zones the clearance is +infinity and the certificate holds.
+// Decides min_{t, zone} sd(r(t), zone) >= required (required >= 0, else std::invalid_argument)
+// and encloses that minimum to a width of at most tolerance, also when it is negative (the
+// deepest point's depth). A path that enters a zone is never certified; with required = 0 one
+// that touches a boundary from outside is. With no zones the clearance is +infinity and the
+// certificate holds.
 ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span<const Zone> zones,
                                        double required, double tolerance = 1e-9);
 

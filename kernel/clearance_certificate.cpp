@@ -1,11 +1,13 @@
-// Clearance certificate: branch and bound over parameter pieces (control hulls in interval
-// arithmetic give lower bounds, interval point evaluations upper bounds), then, only when the
-// enclosure straddles the required margin, an exact decision per piece and zone feature by
-// the sign of a Bernstein polynomial. The one CGAL translation unit of the kernel: exact
-// point-in-polygon predicates (interval filter first, exact rationals when it is uncertain).
+// Clearance certificate: branch and bound over parameter pieces for the signed distance to the
+// zones (the distance outside, minus the depth inside): control hulls in interval arithmetic
+// give lower bounds, interval point evaluations upper bounds. Only when the enclosure straddles
+// the required margin is it decided exactly, per piece and zone, by the signs of Bernstein
+// polynomials. The one CGAL translation unit of the kernel: exact point-in-polygon predicates
+// (interval filter first, exact rationals when it is uncertain).
 #include "certificates.h"
 #include "curve_piece.h"
 #include "nonnegativity.h"
+#include "real_roots.h"
 
 #include <CGAL/FPU.h>
 #include <CGAL/Simple_cartesian.h>
@@ -13,10 +15,12 @@
 #include <CGAL/mpq_class.h>
 #include <CGAL/Polygon_2_algorithms.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
 #include <queue>
+#include <stdexcept>
 #include <variant>
 #include <vector>
 
@@ -29,6 +33,10 @@ using ExactKernel = CGAL::Simple_cartesian<Rational>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Nodes spent separating the enclosure from the margin before the exact decision takes over.
 constexpr long kDecisionBudget = 2000;
+// The narrowest enclosure asked for, in ulps of the coordinates' magnitude.
+constexpr double kUlpsOfMagnitude = 64;
+// Halvings of a piece the exact decision may need before it reports `undecided`.
+constexpr int kExactDepth = 16;
 
 CI interval_point(const Complex<double>& z) { return {Interval(z.re), Interval(z.im)}; }
 
@@ -58,7 +66,7 @@ struct ZoneGeometry {
   Complex<double> centre;
   double radius = 0;
   std::vector<Complex<double>> vertices;
-  std::vector<Segment> edges;
+  std::vector<Segment> edges;  // edge k runs from vertex k to vertex k + 1
   std::array<double, 4> box;
   std::vector<IntervalKernel::Point_2> interval_polygon;  // the vertices for CGAL's interval filter
 };
@@ -102,20 +110,47 @@ bool point_inside(const ZoneGeometry& z, const CI& q, const std::function<Comple
   }
 }
 
-// Upper bound of the distance from (any point of) the interval point q to segment s.
-double segment_distance_upper(const CI& q, const Segment& s) {
+// Square roots rounded up and down under the upward rounding in force (CGAL's interval sqrt
+// switches the rounding mode twice, which dominated the search): sqrt(x) rounds up, and so
+// does -x / sqrt(x), whose negation is then at most x / sqrt(x) <= sqrt(x).
+double upper_sqrt(double x) { return std::sqrt(x); }
+double lower_sqrt(double x) { return !(x > 0) ? 0.0 : x == kInf ? kInf : -(-x / std::sqrt(x)); }
+Interval sqrt_of(const Interval& x) { return {lower_sqrt(x.inf()), upper_sqrt(x.sup())}; }
+
+// Lower bounds of the squared distance and of the distance between two axis-aligned boxes
+// (box_distance, without its interval square root).
+double box_distance2(const std::array<double, 4>& u, const std::array<double, 4>& v) {
+  const auto gap = [](double lo1, double hi1, double lo2, double hi2) {
+    return Interval(std::max({0.0, (Interval(lo2) - Interval(hi1)).inf(), (Interval(lo1) - Interval(hi2)).inf()}));
+  };
+  const Interval dx = gap(u[0], u[2], v[0], v[2]), dy = gap(u[1], u[3], v[1], v[3]);
+  return (dx * dx + dy * dy).inf();
+}
+double box_gap(const std::array<double, 4>& u, const std::array<double, 4>& v) { return lower_sqrt(box_distance2(u, v)); }
+
+// Upper bound of the squared distance from (any point of) the interval point q to segment s.
+double segment_distance2_upper(const CI& q, const Segment& s) {
   const CI a = interval_point(s.a), b = interval_point(s.b), e = b - a, qa = q - a;
-  double best = std::min(CGAL::sqrt(norm2(qa)).sup(), CGAL::sqrt(norm2(q - b)).sup());
+  double best = std::min(norm2(qa).sup(), norm2(q - b).sup());
   const Interval len2 = norm2(e), lambda = dot(qa, e);
   if (lambda.inf() >= 0 && (len2 - lambda).inf() >= 0)  // the foot lies on the segment
-    best = std::min(best, (CGAL::abs(cross(e, qa)) / CGAL::sqrt(len2)).sup());
+    best = std::min(best, (CGAL::square(cross(e, qa)) / len2).sup());
   return best;
+}
+
+// Lower bound of the distance from (every point of) the interval point q to segment s.
+double segment_distance_lower(const CI& q, const Segment& s) {
+  const CI a = interval_point(s.a), b = interval_point(s.b), e = b - a, qa = q - a;
+  const Interval len2 = norm2(e), lambda = dot(qa, e);
+  if (lambda.sup() < 0) return sqrt_of(norm2(qa)).inf();
+  if ((lambda - len2).inf() > 0) return sqrt_of(norm2(q - b)).inf();
+  return (CGAL::abs(cross(e, qa)) / sqrt_of(len2)).inf();  // the distance to the edge's line
 }
 
 // Lower bound of dist(piece, convex feature) by a separating axis u: the piece's hull lies in
 // {x : <x, u> >= lo} and the feature in {x : <x, u> <= feature_hi}.
 double axis_bound(const CurvePiece& piece, const CI& u, const Interval& feature_hi) {
-  const Interval len = CGAL::sqrt(norm2(u));
+  const Interval len = sqrt_of(norm2(u));
   if (!(len.inf() > 0)) return 0;
   const double lo = piece.support(u).first;
   return std::max(0.0, ((Interval(lo) - feature_hi) / len).inf());
@@ -136,54 +171,104 @@ double segment_lower(const CurvePiece& piece, const Segment& s) {
   return std::max(along_normal, axis_bound(piece, u, max_of(dot(a, u), dot(b, u))));
 }
 
+// Lower bound of dist(piece, edge s) (0 when the hull may meet it).
+double edge_gap(const CurvePiece& piece, const Segment& s) {
+  return std::max(box_gap(piece.box(), s.box), segment_lower(piece, s));
+}
+
+// Upper bound of the depth of any point of the piece in the polygon: the distance to the
+// boundary is at most the distance to any one edge, which is convex, so over the control hull
+// it is largest at a control point.
+double depth_upper(const CurvePiece& piece, const ZoneGeometry& z) {
+  double best2 = kInf;
+  for (const Segment& s : z.edges) {
+    double worst2 = 0;
+    for (const CI& q : piece.p) {
+      worst2 = std::max(worst2, segment_distance2_upper(q, s));
+      if (worst2 >= best2) break;
+    }
+    best2 = std::min(best2, worst2);
+  }
+  return upper_sqrt(best2);
+}
+
 struct Evaluator {
   const PHQuintic<double>& curve;
   std::vector<ZoneGeometry> zones;
-  std::optional<PHQuintic<Rational>> exact;
+  std::optional<std::array<Bernstein<Rational>, 2>> exact_xy;  // built on first use
 
   Complex<Rational> exact_point(double t) {
-    if (!exact) exact = curve.convert<Rational>();
-    return exact->point(Rational(t));
+    if (!exact_xy) exact_xy = curve.convert<Rational>().coordinates();
+    const Rational r(t);
+    return {(*exact_xy)[0](r), (*exact_xy)[1](r)};
   }
 
-  // Upper bound of dist(r(t), zone) with q enclosing r(t).
+  // Upper bound of the signed distance from r(t) to the zone, q enclosing r(t). Outside a
+  // polygon, edges farther (by boxes) than cap are skipped.
   double distance_upper(const CI& q, double t, const ZoneGeometry& z, double cap) {
-    if (z.disc) {
-      const Interval d = CGAL::sqrt(norm2(q - interval_point(z.centre))) - Interval(z.radius);
-      return std::max(0.0, d.sup());
-    }
+    if (z.disc) return (sqrt_of(norm2(q - interval_point(z.centre))) - Interval(z.radius)).sup();
     const std::array<double, 4> qb{q.re.inf(), q.im.inf(), q.re.sup(), q.im.sup()};
-    if (box_distance(qb, z.box) == 0 && point_inside(z, q, [&] { return exact_point(t); })) return 0;
+    if (box_distance2(qb, z.box) == 0 && point_inside(z, q, [&] { return exact_point(t); })) {
+      // In the closed polygon: minus a lower bound of the distance to the boundary.
+      double depth = kInf;
+      for (const Segment& s : z.edges) {
+        const double gap = box_gap(qb, s.box);
+        if (gap < depth) depth = std::min(depth, std::max(gap, segment_distance_lower(q, s)));
+      }
+      return 0.0 - depth;
+    }
     double best = kInf;
-    for (const Segment& s : z.edges)
-      if (box_distance(qb, s.box) < std::min(best, cap)) best = std::min(best, segment_distance_upper(q, s));
+    for (const Segment& s : z.edges) {
+      const double limit = std::min(best, cap);  // its square rounds up: the test stays valid
+      if (limit > 0 && box_distance2(qb, s.box) < limit * limit) best = std::min(best, upper_sqrt(segment_distance2_upper(q, s)));
+    }
     return best;
   }
 
-  // Lower bound of dist(piece, zone); features farther (by boxes) than cap count as cap.
+  // Lower bound of the signed distance from the piece to the zone; a zone or edge whose box is
+  // outside the piece's box and at least cap away counts as its box distance.
   double piece_lower(const CurvePiece& piece, const ZoneGeometry& z, double cap) {
     const std::array<double, 4> pb = piece.box();
-    const double zone_gap = box_distance(pb, z.box);
-    if (zone_gap >= cap) return zone_gap;
+    const double zone_gap = box_gap(pb, z.box);
+    if (zone_gap > 0 && zone_gap >= cap) return zone_gap;
     if (z.disc) {
+      // min |q - c| over the hull (by the axis from the centre towards the piece) minus R.
       const CI u = interval_point(piece.centre() - z.centre);
-      const Interval hi = dot(interval_point(z.centre), u) + Interval(z.radius) * CGAL::sqrt(norm2(u));
-      return axis_bound(piece, u, hi);
+      const Interval len = sqrt_of(norm2(u));
+      double nearest = 0;
+      if (len.inf() > 0)
+        nearest = std::max(0.0, ((Interval(piece.support(u).first) - dot(interval_point(z.centre), u)) / len).inf());
+      return (Interval(nearest) - Interval(z.radius)).inf();
     }
-    double lb = kInf;
+    double boundary_gap = kInf;
     for (const Segment& s : z.edges) {
-      const double gap = box_distance(pb, s.box);
-      lb = std::min(lb, gap >= cap ? gap : std::max(gap, segment_lower(piece, s)));
+      const double gap = box_gap(pb, s.box);
+      boundary_gap = std::min(boundary_gap, gap > 0 && gap >= cap ? gap : std::max(gap, segment_lower(piece, s)));
     }
-    // The hull meets no edge: the piece lies wholly inside or wholly outside.
-    if (lb > 0 && zone_gap == 0 && point_inside(z, piece.p[0], [&] { return exact_point(piece.a); })) return 0;
-    return lb;
+    // A hull that meets no edge lies wholly outside or wholly inside.
+    if (boundary_gap > 0 && (zone_gap > 0 || !point_inside(z, piece.p[0], [&] { return exact_point(piece.a); })))
+      return boundary_gap;
+    return -depth_upper(piece, z);
   }
 };
 
-// Exact decision for one piece and one zone: dist(r(t), zone) >= d on [a, b], by the sign of
-// polynomials in the exact coordinates x(t), y(t) (this phase runs only at near-tangency).
+// ---- The exact decision: signed distance >= d on a piece, for one zone --------------------
+
 enum class Outcome { holds, fails, undecided };
+// A parameter where the signed distance is proven below the margin: t itself, or the exact
+// rational `exact` when no binary64 near it shows the violation (t is then its rounding).
+struct Violation {
+  double t;
+  std::optional<Rational> exact;
+  Rational parameter() const { return exact ? *exact : Rational(t); }
+};
+struct Decision {
+  Outcome outcome;
+  std::optional<Violation> violation;
+};
+const Decision kHolds{Outcome::holds, std::nullopt};
+const Decision kUndecided{Outcome::undecided, std::nullopt};
+
 using ExactXY = std::array<Bernstein<Rational>, 2>;
 
 Bernstein<Rational> squared_distance_minus(const ExactXY& xy, const Complex<double>& c, const Rational& r2) {
@@ -200,6 +285,78 @@ std::array<Bernstein<Rational>, 2> edge_frame(const ExactXY& xy, const Segment& 
   return {ex * dx + ey * dy, ex * dy - ey * dx};
 }
 
+Rational squared_length(const Segment& s) {
+  const Rational ex = Rational(s.b.re) - Rational(s.a.re), ey = Rational(s.b.im) - Rational(s.a.im);
+  return ex * ex + ey * ey;
+}
+
+CurvePiece hull_of(const ExactXY& xy, double a, double b) {
+  CurvePiece piece{a, b, {}};
+  for (int i = 0; i < 6; ++i) piece.p[i] = {to_interval(xy[0][i]), to_interval(xy[1][i])};
+  return piece;
+}
+
+RationalPolynomial product(const RationalPolynomial& p, const RationalPolynomial& q) {
+  RationalPolynomial r(p.size() + q.size() - 1, Rational(0));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < q.size(); ++j) r[i + j] += p[i] * q[j];
+  return r;
+}
+
+// A point s of [0, 1] with f(s) > 0 and g(s) > 0, exactly. Between the sign changes of f and
+// g (the real roots of their odd-multiplicity parts, isolated together) the signs are constant
+// up to isolated zeros; one cell is probed at a single point only where two isolating
+// intervals touch, and if that point is such a zero the answer is `undecided`.
+struct CommonPositive {
+  std::optional<Rational> at;
+  bool undecided = false;
+};
+CommonPositive common_positive_point(const RationalPolynomial& f0, const RationalPolynomial& g0) {
+  const RationalPolynomial f = trimmed(f0), g = trimmed(g0);
+  if (f.empty() || g.empty()) return {};
+  const RationalPolynomial odd_f = odd_multiplicity_part(f), odd_g = odd_multiplicity_part(g);
+  // f / odd_f has real roots of even multiplicity only: its sign is that of its leading term.
+  const int sf = sgn(f.back()) * sgn(odd_f.back()), sg = sgn(g.back()) * sgn(odd_g.back());
+  const auto positive_cell = [&](const Rational& s) {
+    return sf * sgn(evaluate(odd_f, s)) > 0 && sg * sgn(evaluate(odd_g, s)) > 0;
+  };
+  const auto positive = [&](const Rational& s) { return evaluate(f, s) > 0 && evaluate(g, s) > 0; };
+  const RationalPolynomial changes = product(odd_f, odd_g);
+  std::vector<Rational> cuts{Rational(0)};
+  for (const auto& [lo, hi] : isolate_roots(changes, Rational(0), Rational(1), Rational(1, 8))) {
+    cuts.push_back(lo);
+    cuts.push_back(hi);
+  }
+  cuts.push_back(Rational(1));
+  CommonPositive out;
+  for (std::size_t i = 0; i + 1 < cuts.size(); i += 2) {
+    const Rational &x = cuts[i], &y = cuts[i + 1];
+    if (x == y) {
+      if (evaluate(changes, x) == 0 || !positive_cell(x)) continue;
+      if (positive(x)) return {x};
+      out.undecided = true;
+    } else if (positive_cell((x + y) / 2)) {
+      // f and g vanish together at no more than deg f + deg g <= 10 points of the cell.
+      for (int k = 1; k <= 16; ++k)
+        if (const Rational s = x + (y - x) * Rational(k, 17); positive(s)) return {s};
+    }
+  }
+  return out;
+}
+
+// The polygon in exact coordinates and its orientation (+1 counter-clockwise: the inner side
+// of each edge is its left).
+struct ExactPolygon {
+  std::vector<ExactKernel::Point_2> points;
+  int orientation;
+  explicit ExactPolygon(const ZoneGeometry& z)
+      : points(kernel_polygon<ExactKernel>(z.vertices)),
+        orientation(CGAL::orientation_2(points.begin(), points.end(), ExactKernel()) == CGAL::COUNTERCLOCKWISE ? 1 : -1) {}
+  CGAL::Bounded_side side(const Complex<Rational>& q) const {
+    return CGAL::bounded_side_2(points.begin(), points.end(), ExactKernel::Point_2(q.re, q.im), ExactKernel());
+  }
+};
+
 struct ExactDecider {
   double d;
   ExactXY whole;  // exact coordinates on [0, 1]
@@ -208,69 +365,149 @@ struct ExactDecider {
   ExactXY on(double a, double b) const {
     return {whole[0].restrict(Rational(a), Rational(b)), whole[1].restrict(Rational(a), Rational(b))};
   }
+  Complex<Rational> point(const Rational& t) const { return {whole[0](t), whole[1](t)}; }
 
-  // The last failure's exact witness, when its binary64 rounding does not show it.
-  std::optional<std::string> witness_exact;
-
-  // Filtered proof that make(x, y) >= 0 on [a, b]: enclosures of the exact polynomial on
-  // each piece (exact restriction, then rounding outward), exact decision where they fail.
+  // Filtered proof that make(x, y) >= 0 on the dyadic interval [a, b] (see dyadic_runs):
+  // enclosures of the exact polynomial on each piece (exact restriction, then rounding
+  // outward), exact decision where they fail.
   template <class Make>
   NonnegativityResult prove(double a, double b, const Make& make) {
     const auto interval_on = [&](double s, double t) { return make(on(s, t)).template convert<Interval>(); };
     NonnegativityResult r = prove_nonnegative(interval_on(a, b), [&] { return make(whole); }, a, b, interval_on);
     cert.nodes += r.nodes;
     cert.exact_fallback = true;
-    witness_exact.reset();
-    if (!r.holds && !r.witness_is_exact) witness_exact = r.witness_exact->get_str();
     return r;
   }
-
-  Outcome disc(double a, double b, const ZoneGeometry& z, std::optional<double>& witness) {
-    const Rational rr = Rational(z.radius) + Rational(d);
-    const auto r = prove(a, b, [&](const ExactXY& xy) { return squared_distance_minus(xy, z.centre, rr * rr); });
-    if (!r.holds) witness = r.witness_t;
-    return r.holds ? Outcome::holds : Outcome::fails;
+  static Violation violation_of(const NonnegativityResult& r) {
+    return {*r.witness_t, r.witness_is_exact ? std::nullopt : r.witness_exact};
+  }
+  template <class Make>
+  Decision decide(double a, double b, const Make& make) {
+    const NonnegativityResult r = prove(a, b, make);
+    return r.holds ? kHolds : Decision{Outcome::fails, violation_of(r)};
   }
 
-  // dist(r, segment) >= d on [a, b]. Where the projection onto the edge's line certainly falls
-  // before a, after b, or inside, the distance is |r - a|, |r - b| or |H| / |e|, each a
-  // polynomial condition. Where it straddles an end, both conditions together are sufficient;
-  // failing them, the piece is halved (and left undecided past a depth cap).
-  Outcome segment(double a, double b, const Segment& s, std::optional<double>& witness, int depth = 0) {
-    const ExactXY xy = on(a, b);
-    const auto frame = edge_frame(xy, s);
-    const Rational len2 = (Rational(s.b.re) - Rational(s.a.re)) * (Rational(s.b.re) - Rational(s.a.re)) +
-                          (Rational(s.b.im) - Rational(s.a.im)) * (Rational(s.b.im) - Rational(s.a.im));
-    const auto [lmin, lmax] = frame[0].range();
-    const Rational d2 = Rational(d) * Rational(d);
+  // sd >= d for a disc: |r - c|^2 - (R + d)^2 >= 0.
+  Decision disc(double a, double b, const ZoneGeometry& z) {
+    const Rational rr = Rational(z.radius) + Rational(d);
+    return decide(a, b, [&](const ExactXY& xy) { return squared_distance_minus(xy, z.centre, rr * rr); });
+  }
+
+  // dist(r, segment) >= d on [a, b] (d > 0). Where the projection onto the edge's line
+  // certainly falls before a, after b, or inside, the distance is |r - a|, |r - b| or |H| / |e|,
+  // each a polynomial condition. Where it straddles an end, both conditions together are
+  // sufficient; failing them, the piece is halved (and left undecided past a depth cap).
+  Decision segment(double a, double b, const Segment& s, int depth = 0) {
+    const auto [lmin, lmax] = edge_frame(on(a, b), s)[0].range();
+    const Rational len2 = squared_length(s), d2 = Rational(d) * Rational(d);
     const auto vertex = [&](const Complex<double>& v) {
-      return prove(a, b, [&](const ExactXY& p) { return squared_distance_minus(p, v, d2); });
+      return decide(a, b, [&](const ExactXY& p) { return squared_distance_minus(p, v, d2); });
     };
     const auto interior = [&] {
-      return prove(a, b, [&](const ExactXY& p) {
+      return decide(a, b, [&](const ExactXY& p) {
         const auto f = edge_frame(p, s);
         return f[1] * f[1] - Bernstein<Rational>::constant(d2 * len2);
       });
     };
-    const bool before = lmax < 0, after = lmin > len2, inside = lmin > 0 && lmax < len2;
-    if (before || after || inside) {
-      const NonnegativityResult r = before ? vertex(s.a) : after ? vertex(s.b) : interior();
-      if (!r.holds) witness = r.witness_t;
-      return r.holds ? Outcome::holds : Outcome::fails;
-    }
-    const NonnegativityResult line = interior();
-    if (line.holds) {
-      const bool near_a = lmin <= 0, near_b = lmax >= len2;
-      const bool ok = (!near_a || vertex(s.a).holds) && (!near_b || vertex(s.b).holds);
-      if (ok) return Outcome::holds;
-    }
+    if (lmax < 0) return vertex(s.a);
+    if (lmin > len2) return vertex(s.b);
+    if (lmin > 0 && lmax < len2) return interior();
+    if (interior().outcome == Outcome::holds && (lmin > 0 || vertex(s.a).outcome == Outcome::holds) &&
+        (lmax < len2 || vertex(s.b).outcome == Outcome::holds))
+      return kHolds;
+    return halved(a, b, depth, [&](double s0, double s1, int k) { return segment(s0, s1, s, k); });
+  }
+
+  // The halves of [a, b] decided by `half`: fails if either fails, holds if both hold.
+  template <class Half>
+  static Decision halved(double a, double b, int depth, const Half& half) {
     const double mid = 0.5 * (a + b);
-    if (depth >= 16 || !(mid > a && mid < b)) return Outcome::undecided;
-    const Outcome left = segment(a, mid, s, witness, depth + 1);
-    if (left == Outcome::fails) return left;
-    const Outcome right = segment(mid, b, s, witness, depth + 1);
-    if (right == Outcome::fails) return right;
-    return left == Outcome::holds && right == Outcome::holds ? Outcome::holds : Outcome::undecided;
+    if (depth >= kExactDepth || !(mid > a && mid < b)) return kUndecided;
+    const Decision left = half(a, mid, depth + 1);
+    if (left.outcome == Outcome::fails) return left;
+    const Decision right = half(mid, b, depth + 1);
+    if (right.outcome == Outcome::fails) return right;
+    return left.outcome == Outcome::holds && right.outcome == Outcome::holds ? kHolds : kUndecided;
+  }
+
+  // sd >= 0 for a polygon on [a, b]: the curve is never strictly inside. Near the control hull
+  // H, a model region W stands for the polygon P: the inner half-plane of one edge, or at a
+  // vertex the wedge of its two edges (their intersection at a convex vertex, their union at a
+  // reflex one). It is valid when every other edge misses H and H meets the boundary of W only
+  // on the model's edges, away from their far ends: then, as H is connected, int W and int P
+  // agree on H unless H misses the boundary of P altogether, and then H lies wholly inside or
+  // wholly outside P, which an exact point-in-polygon test at one point tells. So the curve
+  // enters P iff it enters W and the point where it does is inside P, or it never enters W and
+  // r(a) is inside P (docs/math.md).
+  Decision stays_outside(double a, double b, const ZoneGeometry& z, const ExactPolygon& poly, int depth = 0) {
+    const ExactXY xy = on(a, b);
+    const CurvePiece hull = hull_of(xy, a, b);
+    std::vector<std::size_t> near;
+    for (std::size_t k = 0; k < z.edges.size(); ++k)
+      if (!(edge_gap(hull, z.edges[k]) > 0)) near.push_back(k);
+    switch (const ModelVerdict m = enters_model(a, b, xy, z, poly, near); m.kind) {
+      case ModelVerdict::kEnters: return confirm_inside(*m.at, poly);
+      case ModelVerdict::kNever:
+        return poly.side(point(Rational(a))) == CGAL::ON_BOUNDED_SIDE ? Decision{Outcome::fails, Violation{a, {}}}
+                                                                       : kHolds;
+      case ModelVerdict::kUndecided: return kUndecided;
+      case ModelVerdict::kInapplicable: break;
+    }
+    return halved(a, b, depth, [&](double s0, double s1, int k) { return stays_outside(s0, s1, z, poly, k); });
+  }
+
+  struct ModelVerdict {
+    enum Kind { kInapplicable, kNever, kEnters, kUndecided } kind;
+    std::optional<Violation> at;  // kEnters: a parameter where r is strictly inside W
+  };
+
+  // A point strictly inside W is off the boundary of P (which meets H only on W's boundary),
+  // so it is inside P, or else H lies wholly outside P.
+  Decision confirm_inside(const Violation& v, const ExactPolygon& poly) const {
+    if (poly.side(point(v.parameter())) != CGAL::ON_BOUNDED_SIDE) return kHolds;
+    if (v.exact && poly.side(point(Rational(v.t))) == CGAL::ON_BOUNDED_SIDE) return {Outcome::fails, Violation{v.t, {}}};
+    return {Outcome::fails, v};
+  }
+
+  ModelVerdict enters_model(double a, double b, const ExactXY& xy, const ZoneGeometry& z, const ExactPolygon& poly,
+                            const std::vector<std::size_t>& near) {
+    if (near.empty()) return {ModelVerdict::kNever, {}};
+    const Rational outward(-poly.orientation);
+    // Positive on the inner side of edge k, on the piece.
+    const auto inner = [&](std::size_t k) { return Rational(poly.orientation) * edge_frame(xy, z.edges[k])[1]; };
+    const auto half_plane = [&](std::size_t k) -> ModelVerdict {
+      const NonnegativityResult r = prove(a, b, [&](const ExactXY& p) { return outward * edge_frame(p, z.edges[k])[1]; });
+      if (r.holds) return {ModelVerdict::kNever, {}};
+      return {ModelVerdict::kEnters, violation_of(r)};
+    };
+    // The projections of H onto edge k's line, exactly (the control points' span).
+    const auto along = [&](std::size_t k) { return edge_frame(xy, z.edges[k])[0].range(); };
+    if (near.size() == 1) {
+      const auto [lo, hi] = along(near[0]);
+      if (lo > 0 && hi < squared_length(z.edges[near[0]])) return half_plane(near[0]);
+    }
+    const std::size_t n = z.edges.size();
+    for (const std::size_t v : {near[0], (near[0] + 1) % n}) {
+      const std::size_t in = (v + n - 1) % n, out = v;  // the edges ending and starting at vertex v
+      bool local = near.size() <= 2;
+      for (const std::size_t k : near) local = local && (k == in || k == out);
+      if (!local || !(along(in).first > 0 && along(out).second < squared_length(z.edges[out]))) continue;
+      const Segment &e_in = z.edges[in], &e_out = z.edges[out];
+      const Rational turn = (Rational(e_in.b.re) - Rational(e_in.a.re)) * (Rational(e_out.b.im) - Rational(e_out.a.im)) -
+                            (Rational(e_in.b.im) - Rational(e_in.a.im)) * (Rational(e_out.b.re) - Rational(e_out.a.re));
+      const ModelVerdict first = half_plane(in);
+      if (poly.orientation * sgn(turn) < 0)  // reflex: W is the union of the half-planes
+        return first.kind == ModelVerdict::kEnters ? first : half_plane(out);
+      // Convex: W is their intersection; one half-plane never entered settles it.
+      if (first.kind == ModelVerdict::kNever) return first;
+      if (const ModelVerdict second = half_plane(out); second.kind == ModelVerdict::kNever) return second;
+      const CommonPositive c = common_positive_point(inner(in).to_power(), inner(out).to_power());
+      if (c.undecided) return {ModelVerdict::kUndecided, {}};
+      if (!c.at) return {ModelVerdict::kNever, {}};
+      const Rational t = Rational(a) + *c.at * (Rational(b) - Rational(a));
+      return {ModelVerdict::kEnters, Violation{t.get_d(), t}};
+    }
+    return {ModelVerdict::kInapplicable, {}};
   }
 };
 
@@ -280,10 +517,32 @@ struct Node {
   bool operator<(const Node& o) const { return lower > o.lower; }  // min-heap
 };
 
+// The pieces' union as few dyadic intervals [k 2^-j, (k + 1) 2^-j] as possible: at a tangency
+// the pieces left for the exact decision cluster, many and small, and are best decided
+// together. Dyadic, because prove_nonnegative halves at 0.5 (a + b) and needs that to be the
+// exact midpoint (it is, down to the last representable halving). The pieces are themselves
+// dyadic (halvings of [0, 1]).
+std::vector<std::pair<double, double>> dyadic_runs(std::vector<Node> pieces) {
+  std::sort(pieces.begin(), pieces.end(), [](const Node& x, const Node& y) { return x.piece.a < y.piece.a; });
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < pieces.size();) {
+    double a = pieces[i].piece.a, b = pieces[i].piece.b;
+    for (++i; i < pieces.size() && pieces[i].piece.a == b; ++i) b = pieces[i].piece.b;
+    while (a < b) {
+      double size = 1;  // the largest power of two that a is a multiple of and that fits
+      while (std::fmod(a, size) != 0 || a + size > b) size *= 0.5;
+      out.emplace_back(a, a + size);
+      a += size;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span<const Zone> zones,
                                        double required, double tolerance) {
+  if (!(required >= 0)) throw std::invalid_argument("certify_clearance: required must be >= 0");
   ClearanceCertificate cert;
   cert.required = required;
   if (zones.empty()) {
@@ -310,12 +569,18 @@ ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span
   };
 
   const CurvePiece root = whole_curve_piece(curve);
+  // Coordinates are binary64 values of up to this magnitude: no enclosure is narrower than a
+  // few of their ulps (at 1e12 one ulp is 1.2e-4), so ask for no less.
+  double magnitude = 0;
+  for (double v : root.box()) magnitude = std::max(magnitude, std::abs(v));
+  for (const ZoneGeometry& z : ev.zones) for (double v : z.box) magnitude = std::max(magnitude, std::abs(v));
+  tolerance = std::max(tolerance, kUlpsOfMagnitude * std::numeric_limits<double>::epsilon() * magnitude);
   evaluate(root.p[0], 0);
   evaluate(root.p[5], 1);
   std::priority_queue<Node> open;
   std::vector<Node> settled;  // pieces that need no further refinement
   open.push({lower_of(root), root});
-  while (!open.empty() && ub > 0) {
+  while (!open.empty()) {
     Node n = open.top();
     if (n.lower >= ub - tolerance) break;
     open.pop();
@@ -333,16 +598,15 @@ ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span
   double lb = ub;
   if (!open.empty()) lb = std::min(lb, open.top().lower);
   for (const Node& n : settled) lb = std::min(lb, n.lower);
-  if (ub == 0) lb = 0;
   cert.lower = lb;
   cert.upper = ub;
 
-  if (required <= 0 || lb >= required) { cert.certified = true; return cert; }
+  if (lb >= required) { cert.certified = true; return cert; }
   if (ub < required) { cert.witness_t = ub_t; return cert; }
 
   // The enclosure straddles the margin. Refine only the pieces whose lower bound is below it,
   // until they all clear it, a point below it turns up, or the budget is spent; what is left
-  // is decided exactly, piece by piece and feature by feature.
+  // is decided exactly, piece by piece and zone by zone.
   std::vector<Node> pending, work = std::move(settled);
   while (!open.empty()) { work.push_back(open.top()); open.pop(); }
   for (long budget = kDecisionBudget; !work.empty();) {
@@ -367,27 +631,34 @@ ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span
     return cert;
   }
   const auto xy = curve.convert<Rational>().coordinates();
-  ExactDecider exact{required, {xy[0], xy[1]}, cert, std::nullopt};
+  ExactDecider exact{required, {xy[0], xy[1]}, cert};
   bool undecided = false;
-  for (const Node& n : pending) {
-    if (n.lower >= required) continue;
-    for (const ZoneGeometry& z : ev.zones) {
-      if (ev.piece_lower(n.piece, z, required) >= required) continue;
-      std::optional<double> witness;
-      std::vector<Outcome> outcomes;
-      if (z.disc) outcomes.push_back(exact.disc(n.piece.a, n.piece.b, z, witness));
-      else
+  for (const auto& [a, b] : dyadic_runs(std::move(pending))) {
+    const CurvePiece piece = hull_of(exact.on(a, b), a, b);
+    for (std::size_t k = 0; k < ev.zones.size(); ++k) {
+      const ZoneGeometry& z = ev.zones[k];
+      if (ev.piece_lower(piece, z, required) >= required) continue;
+      std::vector<Decision> decisions;
+      if (z.disc) {
+        decisions.push_back(exact.disc(a, b, z));
+      } else if (required == 0) {
+        decisions.push_back(exact.stays_outside(a, b, z, ExactPolygon(z)));
+      } else {
+        // dist(r, boundary) >= required > 0 on the piece keeps it on one side of the boundary,
+        // and that is the outside: every evaluated point, r(a) among them, had an upper bound
+        // >= required > 0, which no point of a polygon has.
         for (const Segment& s : z.edges)
-          if (std::max(box_distance(n.piece.box(), s.box), segment_lower(n.piece, s)) < required)
-            outcomes.push_back(exact.segment(n.piece.a, n.piece.b, s, witness));
-      for (Outcome o : outcomes) {
-        if (o == Outcome::fails) {
-          cert.witness_t = witness;  // proves min clearance < required
-          cert.witness_exact = exact.witness_exact;
+          if (edge_gap(piece, s) < required) decisions.push_back(exact.segment(a, b, s));
+      }
+      for (const Decision& d : decisions) {
+        if (d.outcome == Outcome::fails) {
+          cert.witness_t = d.violation->t;  // proves min clearance < required
+          if (d.violation->exact) cert.witness_exact = d.violation->exact->get_str();
           cert.upper = std::min(cert.upper, required);
+          cert.nearest_zone = static_cast<int>(k);
           return cert;
         }
-        undecided = undecided || o == Outcome::undecided;
+        undecided = undecided || d.outcome == Outcome::undecided;
       }
     }
   }

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 using namespace phplan;
 
@@ -21,6 +22,31 @@ const PHQuintic<double> kEndMax({0, 0}, {1, 0}, {1, 0.25}, {1, 0.25});
 const PHQuintic<double> kDiagonal({0, 0}, {1, 0.5}, {1, 0.5}, {1, 0.5});
 // A quadrilateral whose near edge runs parallel to the path at distance exactly 1.25.
 const PolygonZone kParallel{{{0.25, -1.75}, {4.25, -4.75}, {5.75, -2.75}, {1.75, 0.25}}};
+
+// w(t) = 1 + (i/2)(1 - 2t): y(t) = t - t^2 (highest, 1/4, at t = 1/2) and
+// x(t) = t - (1 - (1 - 2t)^3) / 24.
+const PHQuintic<double> kArch({0, 0}, {1, 0.5}, {1, 0}, {1, -0.5});
+
+// The clearance enclosure holds the exact minimum and meets the default 1e-9 width.
+void expect_encloses(const ClearanceCertificate& c, const Rational& minimum) {
+  EXPECT_LE(Rational(c.lower), minimum);
+  EXPECT_GE(Rational(c.upper), minimum);
+  EXPECT_LE(c.upper - c.lower, 1e-9);
+}
+
+// The exact point at a failed certificate's witness parameter.
+Complex<Rational> witness_point(const PHQuintic<double>& curve, const ClearanceCertificate& c) {
+  EXPECT_TRUE(c.witness_t);
+  const Rational t = c.witness_exact ? Rational(*c.witness_exact) : Rational(c.witness_t.value_or(0));
+  return curve.convert<Rational>().point(t);
+}
+
+// A path whose minimum signed distance is exactly 0: certified at d_s = 0, enclosing 0.
+void expect_touching_certified(const PHQuintic<double>& curve, const std::vector<Zone>& zones) {
+  const ClearanceCertificate c = certify_clearance(curve, zones, 0);
+  EXPECT_TRUE(c.certified);
+  expect_encloses(c, Rational(0));
+}
 
 }  // namespace
 
@@ -60,17 +86,20 @@ TEST(ClearanceCertificate, TangentToTheOffsetEdgeIsCertifiedExactly) {
 }
 
 TEST(ClearanceCertificate, PathThroughAVertexAndAlongAnEdge) {
-  // The path r(t) = (3/4, 1) t passes through the vertex (3/8, 1/2) of a triangle...
+  // The path r(t) = (3/4, 1) t touches the convex vertex (3/8, 1/2) of a triangle from
+  // outside at t = 1/2 (clearance exactly 0)...
   const std::vector<Zone> vertex{PolygonZone{{{0.375, 0.5}, {2, 0}, {2, 1}}}};
   const ClearanceCertificate v = certify_clearance(kDiagonal, vertex, 0.01);
-  EXPECT_EQ(v.lower, 0);
+  expect_encloses(v, Rational(0));
   EXPECT_FALSE(v.certified);
   ASSERT_TRUE(v.witness_t);
-  // ...and runs along the edge (0,0)-(3/4,1) of another.
+  expect_touching_certified(kDiagonal, vertex);
+  // ...and runs along the edge (0,0)-(3/4,1) of another (clearance 0 all along).
   const std::vector<Zone> edge{PolygonZone{{{0, 0}, {2, 0}, {0.75, 1}}}};
   const ClearanceCertificate e = certify_clearance(kDiagonal, edge, 0.01);
   EXPECT_EQ(e.upper, 0);
   EXPECT_FALSE(e.certified);
+  expect_touching_certified(kDiagonal, edge);
 }
 
 TEST(ClearanceCertificate, ZoneInsideTheOffsetBandIsCaughtWhereThePaperTestIsNot) {
@@ -80,13 +109,132 @@ TEST(ClearanceCertificate, ZoneInsideTheOffsetBandIsCaughtWhereThePaperTestIsNot
   EXPECT_FALSE(paper.crosses);  // the paper would call this path safe
   const ClearanceCertificate c = certify_clearance(kDiagonal, zones, 1.0);
   EXPECT_FALSE(c.certified);
-  EXPECT_EQ(c.upper, 0);
+  expect_encloses(c, -Rational(0.1));  // through the centre: as deep as the radius
   // A disc that the right offset does cross is reported by both.
   const std::vector<Zone> crossing{DiscZone{{1.175, -0.1}, 0.2}};
   const OffsetCrossing hit = paper_offset_test(kDiagonal, crossing, 1.0);
   EXPECT_TRUE(hit.crosses);
   EXPECT_EQ(hit.side, +1);
   EXPECT_FALSE(certify_clearance(kDiagonal, crossing, 1.0).certified);
+}
+
+// Signed clearance: paths that enter zones are never certified, whatever the margin; at
+// d_s = 0 touching a boundary from outside is allowed. References are exact rationals.
+
+TEST(ClearanceCertificate, PathThroughASquareAtZeroMargin) {
+  // Inside [1/4, 3/4]^2 the depth of (3t/4, t) is min(3t/4 - 1/4, 3/4 - t) (the other two sides
+  // are farther), largest where they meet: t = 4/7, depth 5/28.
+  const std::vector<Zone> square{PolygonZone{{{0.25, 0.25}, {0.75, 0.25}, {0.75, 0.75}, {0.25, 0.75}}}};
+  const ClearanceCertificate c = certify_clearance(kDiagonal, square, 0);
+  EXPECT_FALSE(c.certified);
+  expect_encloses(c, Rational(-5, 28));
+  EXPECT_EQ(c.nearest_zone, 0);
+  const Complex<Rational> w = witness_point(kDiagonal, c);
+  EXPECT_TRUE(w.re > 0.25 && w.re < 0.75 && w.im > 0.25 && w.im < 0.75) << "witness not strictly inside";
+}
+
+TEST(ClearanceCertificate, PathThroughADiscAtZeroMargin) {
+  // Through the centre: the depth is the radius. Off the centre by 5/16 (perpendicular to the
+  // path's direction (3/5, 4/5)): 1/2 - 5/16 = 3/16.
+  const std::vector<Zone> centred{DiscZone{{0.375, 0.5}, 0.25}};
+  const ClearanceCertificate c = certify_clearance(kDiagonal, centred, 0);
+  EXPECT_FALSE(c.certified);
+  expect_encloses(c, Rational(-1, 4));
+  const std::vector<Zone> off{DiscZone{{0.625, 0.3125}, 0.5}};
+  const ClearanceCertificate o = certify_clearance(kDiagonal, off, 0);
+  EXPECT_FALSE(o.certified);
+  expect_encloses(o, Rational(-3, 16));
+  const Complex<Rational> w = witness_point(kDiagonal, o);
+  EXPECT_LT((w.re - 0.625) * (w.re - 0.625) + (w.im - 0.3125) * (w.im - 0.3125), Rational(1, 4));
+}
+
+TEST(ClearanceCertificate, TangentToAnEdgeFromOutsideAndFromInside) {
+  // kArch: y(t) = t - t^2 <= 1/4, with equality only at t = 1/2; x(t) in [0, 11/12].
+  const std::vector<Zone> above{PolygonZone{{{0, 0.25}, {1, 0.25}, {1, 1}, {0, 1}}}};
+  const ClearanceCertificate out = certify_clearance(kArch, above, 0);
+  EXPECT_TRUE(out.certified);
+  EXPECT_TRUE(out.exact_fallback);
+  expect_encloses(out, Rational(0));
+  // Any positive margin fails: the touching point is at distance 0.
+  const ClearanceCertificate tiny = certify_clearance(kArch, above, 1e-300);
+  EXPECT_FALSE(tiny.certified);
+  ASSERT_TRUE(tiny.witness_t);
+  // The same line as the top edge of a zone holding the whole arch: touching from within,
+  // deepest (1/4 below the top edge) at both ends.
+  const std::vector<Zone> below{PolygonZone{{{-1, -1}, {2, -1}, {2, 0.25}, {-1, 0.25}}}};
+  const ClearanceCertificate in = certify_clearance(kArch, below, 0);
+  EXPECT_FALSE(in.certified);
+  expect_encloses(in, Rational(-1, 4));
+  EXPECT_LT(witness_point(kArch, in).im, Rational(1, 4));
+}
+
+TEST(ClearanceCertificate, EntriesNarrowerThanRoundingAtZeroMargin) {
+  // w(t) = 1 + (3i/4)(1 - 3t): y(t) = eps + (3/2)(t - 3t^2/2), highest (1/4 + eps) at t = 1/3,
+  // and above 1/4 only for |t - 1/3| < sqrt(2 eps) / 3, far less than binary64 spacing there.
+  const double eps = std::ldexp(1.0, -120);
+  const PHQuintic<double> arch({0, eps}, {1, 0.75}, {1, -0.375}, {1, -1.5});
+  const std::vector<Zone> above{PolygonZone{{{0, 0.25}, {1, 0.25}, {1, 1}, {0, 1}}}};
+  const ClearanceCertificate c = certify_clearance(arch, above, 0);
+  EXPECT_FALSE(c.certified);
+  EXPECT_TRUE(c.exact_fallback);
+  EXPECT_TRUE(c.witness_exact) << "no binary64 parameter is inside";
+  expect_encloses(c, Rational(-eps));
+  EXPECT_GT(witness_point(arch, c).im, Rational(1, 4));
+  // kDiagonal moved right by 2^-100 cuts the tip (3/8, 1/2) of a triangle: inside only where
+  // both of the tip's edges have it on their inner side.
+  const PHQuintic<double> shifted({std::ldexp(1.0, -100), 0}, {1, 0.5}, {1, 0.5}, {1, 0.5});
+  const std::vector<Zone> tip{PolygonZone{{{0.375, 0.5}, {2, 0}, {2, 1}}}};
+  const ClearanceCertificate t = certify_clearance(shifted, tip, 0);
+  EXPECT_FALSE(t.certified);
+  EXPECT_TRUE(t.exact_fallback);
+  const Complex<Rational> w = witness_point(shifted, t) - Complex<Rational>(Rational(0.375), Rational(0.5));
+  // Strictly inside the wedge at the tip: the direction lies between (13, -4) and (13, 4).
+  EXPECT_TRUE(Rational(13 * w.im - 4 * w.re) < 0 && Rational(13 * w.im + 4 * w.re) > 0);
+}
+
+TEST(ClearanceCertificate, TouchingAConvexVertexBetweenHalvings) {
+  // r(t) = (0, 2t) touches the tip (0, 0.2) of a triangle lying in x >= 0 at t = 0.1 (the
+  // double), which no halving of [0, 1] down to binary64 spacing reaches: on the piece around
+  // it each of the tip's edges has the path on its inner side somewhere, and only the order of
+  // their sign changes shows that it never is on both inner sides at once.
+  const PHQuintic<double> vertical({0, 0}, {1, 1}, {1, 1}, {1, 1});
+  const std::vector<Zone> tip{PolygonZone{{{0, 0.2}, {1, -0.1}, {1, 0.5}}}};
+  expect_touching_certified(vertical, tip);
+  EXPECT_FALSE(certify_clearance(vertical, tip, 1e-300).certified);
+}
+
+TEST(ClearanceCertificate, PathWhollyInsideAZone) {
+  // kArch stays within [0, 11/12] x [0, 1/4]; its start (0, 0) is the deepest point of both.
+  for (const Zone& z : {Zone{PolygonZone{{{-10, -10}, {10, -10}, {10, 10}, {-10, 10}}}}, Zone{DiscZone{{0, 0}, 10}}}) {
+    const std::vector<Zone> zones{z};
+    const ClearanceCertificate c = certify_clearance(kArch, zones, 0);
+    EXPECT_FALSE(c.certified);
+    expect_encloses(c, Rational(-10));
+    EXPECT_FALSE(certify_clearance(kArch, zones, 5).certified);
+  }
+}
+
+TEST(ClearanceCertificate, ReflexVertexOfANonConvexZone) {
+  // An L: the square [-1, 2]^2 without its lower-left part [-1, 3/4] x [-1, 1]; reflex vertex
+  // v = (3/4, 1). kDiagonal ends at v coming through the missing part: clearance 0 at t = 1.
+  const std::vector<Zone> ell{PolygonZone{{{0.75, -1}, {2, -1}, {2, 2}, {-1, 2}, {-1, 1}, {0.75, 1}}}};
+  expect_touching_certified(kDiagonal, ell);
+  EXPECT_FALSE(certify_clearance(kDiagonal, ell, 1e-12).certified);
+  // r(t) = (3t, 4t) goes on through v into the L (t in (1/4, 1/2)). There the depth is
+  // min(|r - v| = 5 (t - 1/4), 2 - 4t) (the nearest edges lie beyond v or on the top side),
+  // largest at t = 13/36: 5/9.
+  const PHQuintic<double> through({0, 0}, {2, 1}, {2, 1}, {2, 1});
+  const ClearanceCertificate c = certify_clearance(through, ell, 0);
+  EXPECT_FALSE(c.certified);
+  expect_encloses(c, Rational(-5, 9));
+  const Complex<Rational> w = witness_point(through, c);
+  EXPECT_TRUE((w.re > 0.75 || w.im > 1) && w.re < 2 && w.im < 2) << "witness not strictly inside";
+}
+
+TEST(ClearanceCertificate, NegativeMarginIsAnInputError) {
+  const std::vector<Zone> zones{DiscZone{{0, 0}, 1}};
+  EXPECT_THROW(certify_clearance(kDiagonal, zones, -1e-3), std::invalid_argument);
+  EXPECT_THROW(certify_clearance(kDiagonal, zones, std::nan("")), std::invalid_argument);
 }
 
 TEST(PaperOffsetTest, InnerOffsetHasCuspsWhenTheMarginExceedsTheTurnRadius) {

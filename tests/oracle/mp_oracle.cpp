@@ -482,32 +482,53 @@ double distance_to_boundary_d(std::complex<double> p, const Zone& z) {
     best = std::min(best, seg_dist2<double>(p.real(), p.imag(), v[j].re, v[j].im, v[i].re, v[i].im));
   return std::sqrt(best);
 }
-// Closed region. Rounding in the crossing test only matters for points within ~1e-55 of the
-// boundary, where the distance is ~0 either way.
-bool inside_zone(const MpC& p, const Zone& z) {
+// A disc's is |p - c| - R on both sides; a polygon's is the distance to the boundary with the
+// sign of the crossing test. Rounding in that test only matters for points within ~1e-55 of
+// the boundary, where the signed distance is ~0 either way.
+Mp signed_distance(const MpC& p, const Zone& z) {
   if (const auto* d = std::get_if<DiscZone>(&z))
-    return hypot(p.re - Mp(d->center.re), p.im - Mp(d->center.im)) <= Mp(d->radius);
-  if (distance_to_boundary(p, z) == Mp(0)) return true;
-  return point_in_polygon<Mp>(p.re, p.im, std::get<PolygonZone>(z).vertices);
+    return hypot(p.re - Mp(d->center.re), p.im - Mp(d->center.im)) - Mp(d->radius);
+  const Mp b = distance_to_boundary(p, z);
+  return point_in_polygon<Mp>(p.re, p.im, std::get<PolygonZone>(z).vertices) ? -b : b;
 }
-Mp distance_to_zone(const MpC& p, const Zone& z) {
-  if (const auto* d = std::get_if<DiscZone>(&z)) {
-    const Mp r = hypot(p.re - Mp(d->center.re), p.im - Mp(d->center.im)) - Mp(d->radius);
-    return max(Mp(0), r);
-  }
-  return inside_zone(p, z) ? Mp(0) : distance_to_boundary(p, z);
+double signed_distance_d(std::complex<double> p, const Zone& z) {
+  if (const auto* d = std::get_if<DiscZone>(&z))
+    return std::hypot(p.real() - d->center.re, p.imag() - d->center.im) - d->radius;
+  const double b = distance_to_boundary_d(p, z);
+  return point_in_polygon<double>(p.real(), p.imag(), std::get<PolygonZone>(z).vertices) ? -b : b;
 }
 
-// If r(0) is in the zone the clearance is 0; otherwise the curve can only reach the region
-// through its boundary, so min_t dist(r(t), zone) = min_t dist(r(t), boundary).
+// The signed distance along the curve is continuous in t (0 where it crosses the boundary),
+// so a grid search finds its minimum, inside or outside. A path that crosses a polygon near a
+// vertex may have two minima within a golden-section bracket (one on each side of the vertex),
+// so the search is repeated on the grid refined 256-fold around every sampled minimum that
+// could be the least (finer, the binary64 samples would differ by their own rounding); both
+// results are attained values, and the lower is kept.
 Extremum clearance(const OracleCurve& c, const Zone& z) {
-  if (inside_zone(c.point(Mp(0)), z)) return {Mp(0), Mp(0), -1};
+  const auto fd = [&](double t) { return signed_distance_d(c.point_d(t), z); };
+  const auto fm = [&](const Mp& t) { return signed_distance(c.point(t), z); };
   std::vector<double> grid;
   const int n = 4096;
   for (int i = 0; i <= n; ++i) grid.push_back(static_cast<double>(i) / n);
-  return minimize_on_grid(
-      grid, [&](double t) { return distance_to_boundary_d(c.point_d(t), z); },
-      [&](const Mp& t) { return distance_to_boundary(c.point(t), z); });
+  const Extremum coarse = minimize_on_grid(grid, fd, fm);
+  std::vector<double> v(grid.size());
+  double best = std::numeric_limits<double>::infinity(), maxdiff = 0;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    v[i] = fd(grid[i]);
+    best = std::min(best, v[i]);
+    if (i > 0) maxdiff = std::max(maxdiff, std::abs(v[i] - v[i - 1]));
+  }
+  std::vector<double> refined = grid;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const bool lmin = (i == 0 || v[i] <= v[i - 1]) && (i + 1 == grid.size() || v[i] <= v[i + 1]);
+    if (!lmin || v[i] > best + 2 * maxdiff) continue;
+    const double a = grid[i == 0 ? 0 : i - 1], b = grid[std::min(i + 1, grid.size() - 1)];
+    for (int k = 1; k < 256; ++k) refined.push_back(a + (b - a) * k / 256);
+  }
+  std::sort(refined.begin(), refined.end());
+  refined.erase(std::unique(refined.begin(), refined.end()), refined.end());
+  const Extremum fine = minimize_on_grid(refined, fd, fm);
+  return fine.value < coarse.value ? fine : coarse;
 }
 Extremum min_clearance(const OracleCurve& c, std::span<const Zone> zones) {
   Extremum best{mp_inf(), Mp(0), -1};
@@ -520,7 +541,7 @@ Extremum min_clearance(const OracleCurve& c, std::span<const Zone> zones) {
 Mp clearance_at(const OracleCurve& c, const Mp& t, std::span<const Zone> zones) {
   const MpC p = c.point(t);
   Mp best = mp_inf();
-  for (const Zone& z : zones) best = min(best, distance_to_zone(p, z));
+  for (const Zone& z : zones) best = min(best, signed_distance(p, z));
   return best;
 }
 

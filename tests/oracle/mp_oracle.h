@@ -15,7 +15,7 @@
 //    involved, far below anything a binary64 result can resolve.
 //  * Arc length is the exact integral of the expanded power-basis polynomial sigma; only the
 //    rounding of ~20 MPFR operations enters (<~ 1e-56 relative).
-//  * Extrema (max |kappa|, min clearance, min separation) are located on a dense grid evaluated
+//  * Extrema (max |kappa|, min signed clearance, min separation) are located on a dense grid evaluated
 //    in binary64 (location only), then every sampled local extremum within a Lipschitz-type
 //    margin of the best sample is refined in MPFR by golden-section search down to a bracket of
 //    1e-45 (relative to the domain). At a smooth interior extremum the value error is
@@ -207,16 +207,18 @@ class OracleCurve {
 };
 
 // ---- zones -------------------------------------------------------------------------------
-// Distance from a point to a zone's boundary, and to its closed region (0 inside).
+// Distance from a point to a zone's boundary, and the signed distance of the spec: the
+// distance to the closed region outside, minus the distance to the boundary inside.
 Mp distance_to_boundary(const MpC& p, const Zone& z);
-Mp distance_to_zone(const MpC& p, const Zone& z);
-bool inside_zone(const MpC& p, const Zone& z);  // closed region
+Mp signed_distance(const MpC& p, const Zone& z);  // point-in-polygon decided in MPFR
 double distance_to_boundary_d(std::complex<double> p, const Zone& z);
+double signed_distance_d(std::complex<double> p, const Zone& z);
 
-// min over t of dist(r(t), zone); the minimum over all zones with the index attaining it.
+// Clearance: min over t of the signed distance from r(t) to the zone (negative: the path
+// enters it, by that depth); the minimum over all zones with the index attaining it.
 Extremum clearance(const OracleCurve& c, const Zone& z);
 Extremum min_clearance(const OracleCurve& c, std::span<const Zone> zones);
-// min over t of dist(r(t), zones) at a single parameter.
+// The least signed distance from r(t) to the zones at a single parameter.
 Mp clearance_at(const OracleCurve& c, const Mp& t, std::span<const Zone> zones);
 
 // Offsets r + side * d * N: min over t of the distance from the offset to the zone boundary

@@ -1,7 +1,8 @@
 // Oracle tests of phplan's certificates (curvature, clearance, separation) and of the seed
 // paper's offset test, on deterministic random families checked against the MPFR oracle.
 //
-// For every case we assert, with the oracle value v (error <= kValueTol, see mp_oracle.h):
+// Clearance is the spec's signed distance (negative inside a zone, by the depth). For every
+// case we assert, with the oracle value v (error <= kValueTol, see mp_oracle.h):
 //   * soundness of the enclosure: lower <= v <= upper (up to the oracle's own error only);
 //   * width: upper - lower <= 1e-9 * max(1, v) (curvature) or 1e-9 (clearance, separation),
 //     plus 4 ulps of |upper|: the enclosure is computed to the tolerance and its two ends are
@@ -19,6 +20,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 using namespace phplan;
 using namespace phplan::oracle;
@@ -222,16 +224,17 @@ TEST(OracleCurvature, ToleranceArgument) {
 // ---- clearance -----------------------------------------------------------------------------
 namespace {
 
-void check_clearance(FailureLog& log, const std::string& tag, const PHQuintic<double>& c,
-                     const OracleCurve& oc, const std::vector<Zone>& zones, const Extremum& E,
-                     double required) {
+// Returns the certificate when the call completed.
+std::optional<ClearanceCertificate> check_clearance(FailureLog& log, const std::string& tag, const PHQuintic<double>& c,
+                                                    const OracleCurve& oc, const std::vector<Zone>& zones,
+                                                    const Extremum& E, double required) {
   const auto gr = call_guarded<ClearanceCertificate>(
       [&] { return certify_clearance(c, std::span<const Zone>(zones), required); });
   if (!gr.ok()) {
     log.add(guard_kind(gr), tag + " curve " + oc.describe() + " zones " + describe_zones(zones) +
                                 " required=" + hexd(required) + " | oracle clearance=" + E.value.str(25) +
                                 " | " + gr.describe());
-    return;
+    return std::nullopt;
   }
   const ClearanceCertificate& r = gr.value;
   log.checked();
@@ -249,18 +252,14 @@ void check_clearance(FailureLog& log, const std::string& tag, const PHQuintic<do
   const double allowed = kTol + 4 * ulp(r.upper);
   if (!(r.upper - r.lower <= allowed)) log.add("WIDTH", ctx + " width=" + fmt(r.upper - r.lower));
   if (r.required != required) log.add("REQUIRED-FIELD", ctx);
-  if (required <= 0) {
-    // Distances are >= 0, so any required <= 0 holds: a theorem, no oracle error involved.
-    if (!r.certified) log.add("INCOMPLETE-NONPOSITIVE-REQUIRED", ctx);
-  } else {
-    const Mp gap = v - Mp(required);
-    if (abs(gap) > err) {
-      const bool holds = gap > Mp(0);
-      const std::string near = abs(gap) < Mp(kTol) ? "(gap<tol)" : "";
-      if (r.certified && !holds) log.add("UNSOUND-CERTIFIED", ctx);
-      if (!r.certified && holds) log.add("INCOMPLETE-NOT-CERTIFIED" + near, ctx);
-      if (!holds && !r.certified && !r.witness_t) log.add("WITNESS-MISSING" + near, ctx);
-    }
+  // Also at required = 0: a path that enters a zone (v < 0) must not be certified.
+  const Mp gap = v - Mp(required);
+  if (abs(gap) > err) {
+    const bool holds = gap > Mp(0);
+    const std::string near = abs(gap) < Mp(kTol) ? "(gap<tol)" : "";
+    if (r.certified && !holds) log.add("UNSOUND-CERTIFIED", ctx);
+    if (!r.certified && holds) log.add("INCOMPLETE-NOT-CERTIFIED" + near, ctx);
+    if (!holds && !r.certified && !r.witness_t) log.add("WITNESS-MISSING" + near, ctx);
   }
   if (r.nearest_zone < 0 || r.nearest_zone >= static_cast<int>(zones.size())) {
     log.add("NEAREST-ZONE-RANGE", ctx);
@@ -276,14 +275,17 @@ void check_clearance(FailureLog& log, const std::string& tag, const PHQuintic<do
     } else {
       const Mp at = r.witness_exact ? Mp(mpq_class(*r.witness_exact)) : Mp(wt);
       const Mp dw = clearance_at(oc, at, zones);
-      if (!(dw < Mp(required))) log.add("WITNESS-NOT-VIOLATING", ctx + " dist(r(witness), zones)=" + dw.str(25));
+      if (!(dw < Mp(required))) log.add("WITNESS-NOT-VIOLATING", ctx + " signed distance at witness=" + dw.str(25));
     }
   }
+  return r;
 }
 
 // A zone placed against the curve at parameter t0, on the convex side, with its nearest
-// feature (edge, vertex, notch-polygon edge, disc) at distance gap; coordinates in the local
-// frame (u along the tangent, v along the outward normal).
+// feature (disc, edge, vertex, arrowhead tip, notch-polygon edge) at distance gap (gap < 0: across
+// the curve, which then enters the zone); kind 5 puts a nearly flat reflex vertex at offset gap
+// (its edges come nearer the curve). Coordinates in the local frame (u along the tangent, v
+// along the outward normal).
 Zone zone_against(Rng& g, const OracleCurve& oc, double t0, double gap, int kind) {
   const auto P = oc.point_d(t0);
   const auto N = oc.unit_normal_d(t0);
@@ -309,9 +311,14 @@ Zone zone_against(Rng& g, const OracleCurve& oc, double t0, double gap, int kind
     case 3:  // non-convex arrowhead, its reflex-free tip at the curve
       p.vertices = {at(0, gap), at(a, gap + b), at(0, gap + b / 2), at(-a, gap + b)};
       break;
-    default:  // non-convex notched rectangle, an edge facing the curve
+    case 4:  // non-convex notched rectangle, an edge facing the curve
       p.vertices = {at(-a, gap), at(a, gap), at(a, gap + b), at(0, gap + b / 3), at(-a, gap + b)};
       break;
+    default: {  // a reflex vertex facing the curve, its edges sloping towards it at 1e-6 .. 0.1
+      const double fall = a * std::pow(10.0, g.uniform(-6, -1));
+      p.vertices = {at(-a, gap - fall), at(0, gap), at(a, gap - fall), at(a, gap + b), at(-a, gap + b)};
+      break;
+    }
   }
   return maybe_reverse(g, p);
 }
@@ -331,7 +338,7 @@ std::vector<Zone> random_zones_near(Rng& g, const OracleCurve& oc, int count) {
 TEST(OracleClearance, RandomZones) {
   const std::uint64_t seed = base_seed(201);
   FailureLog log("ClearanceRandom");
-  const int n = family_count(0.5);
+  const int n = family_count(0.4);
   for (int i = 0; i < n; ++i) {
     Rng g(case_seed(seed, i));
     const PHQuintic<double> c = i % 5 == 4 ? near_degenerate_curve(g) : random_curve(g);
@@ -365,24 +372,27 @@ TEST(OracleClearance, NearTangentZones) {
     const Extremum E = min_clearance(oc, zones);
     const std::string tag = case_tag(seed, i) + " kind=" + std::to_string(kind) + " gap=" + fmt(gap) + " t0=" + fmt(t0);
     for (int rep = 0; rep < 1; ++rep) {
-      const int which = i % 3;  // above, below, nearest double
+      const int which = i % 4;  // above, below, nearest double, 0 (touching allowed)
       const double delta = deltas[g.integer(0, 4)];
       double required;
       if (which == 0) required = (E.value + Mp(delta)).to_double();
       else if (which == 1) required = (E.value - min(Mp(delta), E.value / Mp(2))).to_double();
-      else required = E.value.to_double();
+      else if (which == 2) required = E.value.to_double();
+      else required = 0;
+      // An extra random zone that the path enters makes the clearance negative; margins are >= 0.
+      required = std::max(required, 0.0);
       check_clearance(log, tag + " req#" + std::to_string(which) + " delta=" + fmt(delta), c, oc, zones, E, required);
     }
   }
   log.finish();
 }
 
-// The path enters a zone (clearance 0): discs and polygons over a point of the path, zones
-// containing the start, and a disc containing the whole path.
+// The path enters a zone (clearance negative, minus the depth): discs and polygons over a point
+// of the path, zones containing the start, and a disc containing the whole path.
 TEST(OracleClearance, PathEntersZone) {
   const std::uint64_t seed = base_seed(203);
   FailureLog log("ClearanceEntering");
-  const int n = family_count(0.3);
+  const int n = family_count(0.2);
   for (int i = 0; i < n; ++i) {
     Rng g(case_seed(seed, i));
     const PHQuintic<double> c = i % 5 == 4 ? near_degenerate_curve(g) : random_curve(g);
@@ -407,12 +417,12 @@ TEST(OracleClearance, PathEntersZone) {
     const int at = g.integer(0, static_cast<int>(zones.size()));
     zones.insert(zones.begin() + at, z);
     Extremum E = min_clearance(oc, zones);
-    if (!(E.value <= Mp(1e-20))) {
+    if (!(E.value < Mp(0))) {
       // A random convex polygon near P need not contain P; a disc about P always does.
       zones[at] = DiscZone{{P.real(), P.imag()}, g.uniform(0.05, 0.5)};
       E = min_clearance(oc, zones);
     }
-    if (!(E.value <= Mp(1e-20))) {
+    if (!(E.value < Mp(0))) {
       log.add("GENERATOR", case_tag(seed, i) + " expected an entering case, oracle clearance " + E.value.str(10));
       continue;
     }
@@ -425,6 +435,68 @@ TEST(OracleClearance, PathEntersZone) {
     }
     check_clearance(log, case_tag(seed, i) + " mode=" + std::to_string(mode), c, oc, zones, E, required);
   }
+  log.finish();
+}
+
+// d_s = 0 allows touching a boundary, never crossing it: paths that enter a zone, by as little
+// as 1e-12 (zones placed across the path, among them a nearly flat reflex vertex), deeply (zones
+// about a point of the path), or wholly (a huge zone, or a disc touching the path from within
+// at a point of it), must never be certified; the enclosure holds the oracle's negative minimum
+// and the oracle confirms the witness inside.
+TEST(OracleClearance, EntersAtZeroMargin) {
+  const std::uint64_t seed = base_seed(204);
+  FailureLog log("ClearanceEntersAtZeroMargin");
+  const int n = family_count(0.2);
+  int shallow = 0, exact = 0, exact_witness = 0;
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const PHQuintic<double> c = i % 5 == 4 ? near_degenerate_curve(g) : random_curve(g);
+    const OracleCurve oc(c);
+    std::vector<Zone> zones = random_zones_near(g, oc, g.integer(0, 2));
+    const int mode = i % 4;
+    const double t0 = g.uniform(0.02, 0.98);
+    const auto P = oc.point_d(t0);
+    Zone z;
+    std::string what;
+    if (mode <= 1) {
+      const double depth = std::pow(10.0, g.uniform(-12, -2));
+      const int kind = (i / 4) % 6;
+      z = zone_against(g, oc, t0, -depth, kind);
+      what = "across kind=" + std::to_string(kind) + " depth=" + fmt(depth);
+    } else if (mode == 2) {
+      const double R = g.uniform(0.05, 0.5);
+      const auto off = g.polar(g.uniform(0, 0.4 * R));
+      z = random_zone(g, {P.real() + off.re, P.imag() + off.im}, R);
+      what = "over";
+      if (!(signed_distance(oc.point(Mp(t0)), z) < Mp(0))) z = DiscZone{{P.real(), P.imag()}, R};
+    } else if (constexpr double R = 1000; g.coin() || std::abs(oc.curvature_d(t0)) * R < 2) {
+      z = star_polygon(g, {P.real(), P.imag()}, R);
+      what = "within";
+    } else {
+      // Tangent at P on the concave side with a radius beyond the radius of curvature there:
+      // the path is inside near P, touching the boundary at P.
+      const auto N = oc.unit_normal_d(t0);
+      const double inward = oc.curvature_d(t0) > 0 ? -1.0 : 1.0;  // kappa > 0 turns towards -N
+      const auto ctr = P + (inward * R) * N;
+      z = DiscZone{{ctr.real(), ctr.imag()}, R};
+      what = "touching-within";
+    }
+    const int at = g.integer(0, static_cast<int>(zones.size()));
+    zones.insert(zones.begin() + at, z);
+    const Extremum E = min_clearance(oc, zones);
+    const std::string tag = case_tag(seed, i) + " " + what + " t0=" + fmt(t0);
+    if (!(E.value < Mp(0))) {
+      log.add("GENERATOR", tag + " expected an entering case, oracle clearance " + E.value.str(10));
+      continue;
+    }
+    shallow += E.value > Mp(-kTol);
+    if (const auto r = check_clearance(log, tag, c, oc, zones, E, 0.0)) {
+      exact += r->exact_fallback;
+      exact_witness += r->witness_exact.has_value();
+    }
+  }
+  std::printf("[ClearanceEntersAtZeroMargin] %d of %d cases less than 1e-9 deep; exact phase in %d, rational witness in %d\n",
+              shallow, n, exact, exact_witness);
   log.finish();
 }
 

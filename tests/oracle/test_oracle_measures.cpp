@@ -63,12 +63,11 @@ TEST(OracleSelfCheck, FormsAgreeAndRefinementBeatsBruteForce) {
     for (const Zone& z : zones) {
       const Extremum e = clearance(oc, z);
       double bmin = std::numeric_limits<double>::infinity();
-      for (int k = 0; k <= 200000; ++k) bmin = std::min(bmin, distance_to_boundary_d(oc.point_d(k / 200000.0), z));
-      if (inside_zone(oc.point(Mp(0)), z)) bmin = 0;
-      // brute force resolves a crossing only to ~ |r'| * 5e-6 / 2
+      for (int k = 0; k <= 200000; ++k) bmin = std::min(bmin, signed_distance_d(oc.point_d(k / 200000.0), z));
+      // brute force resolves a kinked minimum only to ~ |r'| * 5e-6 / 2
       if (!(e.value <= Mp(bmin) + Mp(1e-15)) || !(e.value >= Mp(bmin) - Mp(1e-4)))
         log.add("SELF-clearance", where(seed, i, c) + " oracle=" + e.value.str(20) + " brute=" + fmt(bmin));
-      if (!(abs(distance_to_zone(oc.point(e.where), z) - e.value) <= Mp(1e-25)) && e.value > Mp(0))
+      if (!(abs(signed_distance(oc.point(e.where), z) - e.value) <= Mp(1e-25)))
         log.add("SELF-clearance-where", where(seed, i, c));
     }
     log.checked();
