@@ -51,7 +51,14 @@ NonnegativityResult prove_nonnegative(const Bernstein<Interval>& f_interval,
   std::unique_ptr<RationalPolynomial> exact_power;
   std::unique_ptr<ExactSignDecider> decider;
   struct Piece { Bernstein<Interval> f; double a, b; int depth; };
-  std::vector<Piece> stack{{f_interval, a, b, 0}};
+  // Halving splits the coefficients at the exact midpoint and labels the halves by the binary64
+  // one: they agree only on dyadic intervals [k 2^-j, (k + 1) 2^-j]. Any other interval is
+  // decided exactly at once, so that no gap between the two midpoints goes unchecked.
+  int mantissa_exponent = 0;
+  const double width = b - a;
+  const bool dyadic = a >= 0 && b > a && std::frexp(width, &mantissa_exponent) == 0.5 && std::fmod(a, width) == 0 &&
+                      a + width == b;
+  std::vector<Piece> stack{{f_interval, a, b, dyadic ? 0 : kMaxDepth}};
   while (!stack.empty()) {
     Piece p = std::move(stack.back());
     stack.pop_back();

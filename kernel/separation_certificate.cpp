@@ -24,6 +24,8 @@ constexpr long kDecisionBudget = 20000;
 // and sharply curved (sigma nearly vanishing), the bounds converge slowly; past this budget
 // the (valid, wider) enclosure is reported as it stands.
 constexpr long kEnclosureBudget = 100000;
+// The narrowest enclosure asked for, in ulps of the coordinates' magnitude.
+constexpr double kUlpsOfMagnitude = 64;
 
 // The arc-length inverse is built (and evaluated) in round-to-nearest mode.
 ArcLengthInverse nearest_mode(const PHQuintic<double>& c) {
@@ -126,6 +128,12 @@ SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQui
   cert.required = required;
   CGAL::Protect_FPU_rounding<true> upward;
   const Path pa(a), pb(b);
+  // Positions are binary64 values of magnitude up to the paths' extent: an enclosure cannot be
+  // narrower than a few of their ulps (at 1e12 one ulp is 1.2e-4).
+  const auto ba = pa.box(0, 1), bb = pb.box(0, 1);
+  double magnitude = 0;
+  for (double v : {ba[0], ba[1], ba[2], ba[3], bb[0], bb[1], bb[2], bb[3]}) magnitude = std::max(magnitude, std::abs(v));
+  tolerance = std::max(tolerance, kUlpsOfMagnitude * std::numeric_limits<double>::epsilon() * magnitude);
   // The common flight time: up to the shorter length (rounded up; t is clamped to [0, 1], so a
   // rounding excess adds only the end point, which is a real position).
   const double horizon = std::min(pa.length[5].sup(), pb.length[5].sup());
