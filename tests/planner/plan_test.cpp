@@ -1,0 +1,262 @@
+// The planner: the embedded paper scenario's stages show what the seed paper's Figs. 5-8 show,
+// optimal mode beats the paper's common length, every solved plan is certified and verifies,
+// and the planner's accelerations (zone index, separation broad phase) decide as the plain
+// certificates do.
+#include "fleet_separation.h"
+#include "hermite.h"
+#include "measures.h"
+#include "plan.h"
+#include "trajectory.h"
+#include "verify.h"
+#include "zone_index.h"
+
+#include <CGAL/FPU.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace phplan {
+namespace {
+
+Scenario paper_scenario() { return parse_scenario(parse_json_text(default_scenario_json(), "default")); }
+
+const PlanReport& paper_plan() {
+  static const PlanReport r = plan_scenario(paper_scenario(), {PlanMode::paper, {}});
+  return r;
+}
+const PlanReport& optimal_plan() {
+  static const PlanReport r = plan_scenario(paper_scenario(), {PlanMode::optimal, {}});
+  return r;
+}
+
+const UavReport& stage_uav(const PlanReport& r, const std::string& stage, const std::string& id) {
+  for (const StageReport& s : r.stages)
+    if (s.name == stage)
+      for (const UavReport& u : s.uavs)
+        if (u.id == id) return u;
+  throw std::runtime_error("no " + stage + "/" + id);
+}
+
+void expect_solved_and_verified(const Scenario& scenario, const PlanReport& r) {
+  ASSERT_EQ(r.status, "solved") << r.reason.value_or("");
+  ASSERT_TRUE(r.common_length);
+  for (const UavReport& u : r.uavs) {
+    EXPECT_TRUE(u.curvature->certified) << u.id;
+    EXPECT_TRUE(u.clearance->certified) << u.id;
+    const Rational length = u.curve.convert<Rational>().arc_length();
+    EXPECT_LE(std::abs(Rational((length - Rational(*r.common_length)) / Rational(*r.common_length)).get_d()),
+              kCommonLengthTolerance)
+        << u.id;
+  }
+  if (scenario.separation > 0) {
+    ASSERT_TRUE(r.separation);
+    EXPECT_TRUE(r.separation->certified);
+  }
+  // The report as written, read back and re-derived from start + preimage alone.
+  const Verification v = verify_report(scenario, parse_report(to_json(r)));
+  EXPECT_TRUE(v.ok()) << (v.failures.empty() ? "" : v.failures.front());
+}
+
+TEST(PaperScenario, StagesShowWhatThePapersFiguresShow) {
+  const PlanReport& r = paper_plan();
+  ASSERT_EQ(r.stages.size(), 4u);
+  const char* names[] = {"initial", "curvature", "safety", "equal_length"};
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(r.stages[k].name, names[k]);
+  for (const char* id : {"UAV1", "UAV2"}) {
+    // Fig. 5: the initial paths break the curvature bound and fly over zones.
+    const UavReport& initial = stage_uav(r, "initial", id);
+    EXPECT_FALSE(initial.curvature->certified) << id;
+    EXPECT_GT(initial.curvature->lower, initial.curvature->limit) << id;
+    EXPECT_LT(initial.clearance->upper, 0) << id;
+    // Fig. 6: within the curvature bound.
+    EXPECT_TRUE(stage_uav(r, "curvature", id).curvature->certified) << id;
+    // Fig. 7: certified safe.
+    const UavReport& safe = stage_uav(r, "safety", id);
+    EXPECT_TRUE(safe.curvature->certified && safe.clearance->certified) << id;
+  }
+  // Fig. 6: UAV1 crosses a zone, UAV2 is inside the margin without entering a zone.
+  const ClearanceCertificate& c1 = *stage_uav(r, "curvature", "UAV1").clearance;
+  const ClearanceCertificate& c2 = *stage_uav(r, "curvature", "UAV2").clearance;
+  EXPECT_LT(c1.upper, 0);
+  EXPECT_GT(c2.lower, 0);
+  EXPECT_LT(c2.upper, c2.required);
+  // Fig. 7: UAV1 is the longer; Fig. 8: equal lengths, the longer one's.
+  const double l1 = stage_uav(r, "safety", "UAV1").curve.arc_length();
+  const double l2 = stage_uav(r, "safety", "UAV2").curve.arc_length();
+  EXPECT_GT(l1, l2);
+  EXPECT_NEAR(*r.common_length, l1, 1e-9 * l1);
+  // The paper's lengths are 35.96/35.92 -> 40.69/37.13 -> 42.57/41.12 -> 42.57: the same range.
+  for (const StageReport& s : r.stages)
+    for (const UavReport& u : s.uavs) {
+      EXPECT_GT(u.curve.arc_length(), 33) << s.name << " " << u.id;
+      EXPECT_LT(u.curve.arc_length(), 45) << s.name << " " << u.id;
+    }
+  expect_solved_and_verified(paper_scenario(), r);
+}
+
+TEST(PaperScenario, ThePapersOffsetTestMissesAZoneBetweenTheOffsets) {
+  // UAV2's initial path flies over Z2, which lies wholly between its offsets (erratum 4).
+  const UavReport& u = stage_uav(paper_plan(), "initial", "UAV2");
+  ASSERT_TRUE(u.paper_offset_test);
+  EXPECT_FALSE(u.paper_offset_test->result.crosses);
+  EXPECT_LT(u.clearance->upper, 0);
+  EXPECT_EQ(u.nearest_zone_id, "Z2");
+}
+
+TEST(PaperScenario, OptimalModeIsShorterThanThePaperPipeline) {
+  const PlanReport& opt = optimal_plan();
+  expect_solved_and_verified(paper_scenario(), opt);
+  EXPECT_LT(*opt.common_length, *paper_plan().common_length);
+  for (const UavReport& u : opt.uavs) {
+    ASSERT_TRUE(u.dubins_length);
+    EXPECT_GE(u.curve.arc_length(), *u.dubins_length);  // Dubins is a lower bound
+  }
+}
+
+TEST(PaperScenario, PlansAreDeterministic) {
+  const PlanReport again = plan_scenario(paper_scenario(), {PlanMode::optimal, {}});
+  EXPECT_EQ(to_ordered_json(again).dump(), to_ordered_json(optimal_plan()).dump());
+}
+
+TEST(PaperScenario, PlanningRestoresTheRoundingMode) {
+  // Interval code switches the FPU to upward rounding; the planner's own binary64 arithmetic
+  // (Hermite solutions, arc-length inversion) assumes round-to-nearest afterwards.
+  ASSERT_EQ(CGAL::FPU_get_cw(), CGAL_FE_TONEAREST);
+  plan_scenario(paper_scenario(), {PlanMode::optimal, {}});
+  EXPECT_EQ(CGAL::FPU_get_cw(), CGAL_FE_TONEAREST);
+  plan_scenario(paper_scenario(), {PlanMode::paper, {}});
+  EXPECT_EQ(CGAL::FPU_get_cw(), CGAL_FE_TONEAREST);
+}
+
+TEST(Planner, SampleScenarioBothModes) {
+  const Scenario s = load_scenario(std::string(PHPLAN_TEST_DATA) + "/two-uav-sample.json");
+  expect_solved_and_verified(s, plan_scenario(s, {PlanMode::optimal, {}}));
+  // The paper's own pipeline ignores separation and on this scenario its paths of the
+  // reference length come too close: the equal-length stage raises the common length.
+  const PlanReport paper = plan_scenario(s, {PlanMode::paper, {}});
+  expect_solved_and_verified(s, paper);
+  double reference = 0;
+  for (const UavReport& u : paper.stages[2].uavs) reference = std::max(reference, u.curve.arc_length());
+  EXPECT_GT(*paper.common_length, reference);
+}
+
+TEST(Planner, CoordinatesOf1e12NeitherHangNorChangeThePlan) {
+  // Enclosures cannot be narrower than the coordinates' ulps (1.2e-4 at 1e12); asking for 1e-9
+  // there must not subdivide forever.
+  Scenario far = paper_scenario();
+  const double shift = 1e12;
+  for (UavSpec& u : far.uavs) {
+    u.start.x += shift, u.start.y += shift;
+    u.goal.x += shift, u.goal.y += shift;
+  }
+  for (Zone& z : far.zones)
+    for (auto& v : std::get<PolygonZone>(z).vertices) v = v + Complex<double>(shift, shift);
+  const PlanReport r = plan_scenario(far, {PlanMode::optimal, {}});
+  expect_solved_and_verified(far, r);
+  EXPECT_NEAR(*r.common_length, *optimal_plan().common_length, 1e-6 * *r.common_length);
+}
+
+TEST(Planner, UavThatNoQuinticCanServeIsInfeasibleWithTheReason) {
+  // A full reversal within 4 units under rho = 30: no path of this family (or any) fits.
+  const Scenario s = parse_scenario(nlohmann::json::parse(R"({"name": "tight", "defaults": {"min_turn_radius": 30, "safety_margin": 0},
+    "uavs": [{"id": "A", "start": {"x": 0, "y": 0, "heading_deg": 0}, "goal": {"x": 0, "y": 4, "heading_deg": 180}}]})"));
+  const PlanReport r = plan_scenario(s, {PlanMode::optimal, {}});
+  EXPECT_EQ(r.status, "infeasible");
+  ASSERT_TRUE(r.reason);
+  EXPECT_NE(r.reason->find("A:"), std::string::npos);
+  EXPECT_NE(r.reason->find("curvature"), std::string::npos);
+  ASSERT_EQ(r.uavs.size(), 1u);
+  EXPECT_EQ(r.uavs[0].status, "infeasible");
+  EXPECT_FALSE(r.common_length);
+}
+
+TEST(Trajectory, RowsFollowTheCurveFromStartPoseToGoalPose) {
+  const PHQuintic<double> c = hermite_least_energy(pose_hermite({1, 2, 0.3}, {25, 14, -1.2}, 20, 30));
+  const double length = c.convert<Rational>().arc_length().get_d(), speed = 2.5, dt = 0.2;
+  std::istringstream csv(trajectory_csv(c, speed, dt));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "time,s,x,y,heading_deg,curvature");
+  std::vector<std::array<double, 6>> rows;
+  while (std::getline(csv, line)) {
+    std::array<double, 6> v{};
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5]), 6) << line;
+    rows.push_back(v);
+  }
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(std::ceil(length / (speed * dt))) + 1);
+  EXPECT_EQ(rows.front()[0], 0);
+  EXPECT_EQ(rows.front()[2], 1);
+  EXPECT_EQ(rows.front()[3], 2);
+  EXPECT_NEAR(rows.front()[4], 0.3 * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(rows.back()[1], length, 1e-12 * length);
+  EXPECT_NEAR(rows.back()[0], length / speed, 1e-12 * length);
+  EXPECT_NEAR(rows.back()[2], 25, 1e-9);
+  EXPECT_NEAR(rows.back()[3], 14, 1e-9);
+  EXPECT_NEAR(rows.back()[4], -1.2 * 180 / M_PI, 1e-9);
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+    EXPECT_NEAR(rows[k][0], k * dt, 1e-12);
+    EXPECT_NEAR(rows[k][1], speed * rows[k][0], 1e-12);
+    // Each row's point lies at its arc length: the exact length of the curve up to it.
+    const double t = parameter_at_arc_length(c, rows[k][1]);
+    EXPECT_NEAR(c.convert<Rational>().arc_length(Rational(t)).get_d(), rows[k][1], 1e-12 * length);
+    EXPECT_NEAR(rows[k][5], c.curvature(t), 1e-12);
+  }
+}
+
+TEST(ZoneIndex, IndexedClearanceEnclosesTheMinimumOverAllZones) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Zone> zones;
+  for (int k = 0; k < 60; ++k) {
+    const Complex<double> c{100 * u(rng), 100 * u(rng)};
+    if (k % 2) zones.push_back(DiscZone{c, 0.5 + 2 * u(rng)});
+    else zones.push_back(PolygonZone{{c, c + Complex<double>(3, 0), c + Complex<double>(1, 2.5)}});
+  }
+  const ZoneIndex index(zones);
+  for (int k = 0; k < 40; ++k) {
+    const Pose a{100 * u(rng), 100 * u(rng), 6 * u(rng)}, b{100 * u(rng), 100 * u(rng), 6 * u(rng)};
+    const double d = std::hypot(a.x - b.x, a.y - b.y);
+    const auto c = hermite_least_energy(pose_hermite(a, b, d, d));
+    const double required = 2 * u(rng);
+    const ClearanceCertificate all = certify_clearance(c, zones, required);
+    const ClearanceCertificate indexed = certify_clearance_indexed(c, index, required);
+    EXPECT_EQ(indexed.certified, all.certified) << k;
+    EXPECT_EQ(clearance_holds(c, index, required), all.certified) << k;
+    // Both enclose the same minimum.
+    EXPECT_LE(indexed.lower, all.upper) << k;
+    EXPECT_LE(all.lower, indexed.upper) << k;
+    EXPECT_EQ(indexed.nearest_zone, all.nearest_zone) << k;
+  }
+}
+
+TEST(FleetSeparation, BroadPhaseDecidesAsAllPairsDo) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<PHQuintic<double>> paths;
+  for (int k = 0; k < 12; ++k) {
+    const Pose a{60 * u(rng), 60 * u(rng), 6 * u(rng)}, b{60 * u(rng), 60 * u(rng), 6 * u(rng)};
+    const double d = std::hypot(a.x - b.x, a.y - b.y);
+    paths.push_back(hermite_least_energy(pose_hermite(a, b, d, d)));
+  }
+  const double required = 3;
+  const FleetSeparation fleet = check_separation(paths, required);
+  double least_upper = INFINITY, least_lower = INFINITY;
+  std::vector<std::pair<int, int>> failing;
+  for (int i = 0; i < 12; ++i)
+    for (int j = i + 1; j < 12; ++j) {
+      const SeparationCertificate s = certify_separation(paths[i], paths[j], required);
+      if (!s.certified) failing.emplace_back(i, j);
+      least_upper = std::min(least_upper, s.upper);
+      least_lower = std::min(least_lower, s.lower);
+    }
+  EXPECT_EQ(fleet.failing, failing);
+  ASSERT_TRUE(fleet.tightest);
+  EXPECT_LE(fleet.tightest->lower, least_upper);
+  EXPECT_GE(fleet.tightest->upper, least_lower);
+  EXPECT_LT(fleet.exact_pairs, 66);  // the broad phase spared some pairs
+}
+
+}  // namespace
+}  // namespace phplan
