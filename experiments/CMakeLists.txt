@@ -5,3 +5,7 @@ add_executable(bench_certificates bench_certificates.cpp)
 target_link_libraries(bench_certificates PRIVATE phplan_kernel benchmark::benchmark)
 add_executable(bench_plan bench_plan.cpp)
 target_link_libraries(bench_plan PRIVATE phplan_planner benchmark::benchmark)
+# CGAL's Bézier arrangement traits need its CORE number types (header-only in CGAL 5.5, on GMP).
+find_package(CGAL REQUIRED COMPONENTS Core)
+add_executable(bench_cgal_bezier bench_cgal_bezier.cpp)
+target_link_libraries(bench_cgal_bezier PRIVATE phplan_kernel CGAL::CGAL_Core benchmark::benchmark)
