@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
 
 namespace {
 
@@ -66,9 +67,12 @@ class TableReporter : public benchmark::ConsoleReporter {
 
 void print_table() {
   std::printf("\n%6s %6s %12s %14s %22s %8s\n", "N", "M", "plan [s]", "per UAV [ms]", "clearance checks/UAV", "solved");
-  for (const auto& [key, t] : g_timings)
-    std::printf("%6d %6d %12.3f %14.2f %22.0f %8s\n", key.first, key.second, t.plan_seconds,
-                1e3 * t.plan_seconds / key.first, t.plan_seconds / key.first / t.clearance_seconds, t.solved ? "yes" : "NO");
+  for (const auto& [key, t] : g_timings) {
+    // With no zones a clearance check is trivial: no ratio to show.
+    const std::string checks = key.second == 0 ? "-" : std::to_string(std::lround(t.plan_seconds / key.first / t.clearance_seconds));
+    std::printf("%6d %6d %12.3f %14.2f %22s %8s\n", key.first, key.second, t.plan_seconds, 1e3 * t.plan_seconds / key.first,
+                checks.c_str(), t.solved ? "yes" : "NO");
+  }
   const auto slope = [](double x0, double y0, double x1, double y1) { return std::log(y1 / y0) / std::log(x1 / x0); };
   const Timing& n2 = g_timings[{2, 0}];
   const Timing& n256 = g_timings[{256, 0}];

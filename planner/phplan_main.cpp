@@ -14,12 +14,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <sstream>
@@ -72,28 +68,6 @@ std::string fixed(double v, int digits = 6) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
-}
-
-// A whole file's text; a missing or unreadable file is an InputError naming it.
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError({}, "cannot read: is a directory", path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({}, std::string("cannot open: ") + std::strerror(errno), path);
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError({}, "read error", path);
-  return buf.str();
-}
-
-template <class Parse>
-auto load_json_text(const std::string& text, const std::string& path, Parse parse) {
-  const nlohmann::json doc = parse_json_text(text, path);
-  try {
-    return parse(doc);
-  } catch (const InputError& e) {
-    throw InputError(e.json_path(), e.detail(), path);
-  }
 }
 
 struct PlanCommand {

@@ -251,7 +251,7 @@ json parse_json_text(std::string_view text, const std::string& source) {
   }
 }
 
-json read_json_file(const std::string& path) {
+std::string read_text_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError({}, "cannot read: is a directory", path);
   std::ifstream in(path, std::ios::binary);
@@ -259,8 +259,10 @@ json read_json_file(const std::string& path) {
   std::ostringstream buf;
   buf << in.rdbuf();
   if (in.bad()) throw InputError({}, "read error", path);
-  return parse_json_text(buf.str(), path);
+  return buf.str();
 }
+
+json read_json_file(const std::string& path) { return parse_json_text(read_text_file(path), path); }
 
 // ---------------------------------------------------------------------------------------------
 // Scenario

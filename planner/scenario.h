@@ -64,23 +64,30 @@ Scenario load_scenario(const std::string& path);
 // The built-in sample scenario (planner/default_scenario.json, embedded at configure time).
 std::string_view default_scenario_json();
 
-// Reads a JSON file. Missing/unreadable file, syntax errors (with line and column), numbers
-// outside the binary64 range and duplicate object keys are InputErrors naming the file.
+// A whole file's bytes. A missing or unreadable file is an InputError naming it.
+std::string read_text_file(const std::string& path);
+// Parses JSON text; `source` names it in messages. Syntax errors (with line and column),
+// numbers outside the binary64 range and duplicate object keys are InputErrors.
+nlohmann::json parse_json_text(std::string_view text, const std::string& source);
+// Reads a JSON file: read_text_file, then parse_json_text.
 nlohmann::json read_json_file(const std::string& path);
 
-// Reads the JSON file at path and parses it with parse; an InputError from parse gains the
-// file's name.
+// Parses JSON text (a file's, kept by the caller) with parse; an InputError from parse gains
+// the source's name.
 template <class Parse>
-auto load_json_file(const std::string& path, Parse parse) {
-  const nlohmann::json doc = read_json_file(path);
+auto load_json_text(std::string_view text, const std::string& source, Parse parse) {
+  const nlohmann::json doc = parse_json_text(text, source);
   try {
     return parse(doc);
   } catch (const InputError& e) {
-    throw InputError(e.json_path(), e.detail(), path);
+    throw InputError(e.json_path(), e.detail(), source);
   }
 }
-// The same for text already in memory; `source` names it in messages.
-nlohmann::json parse_json_text(std::string_view text, const std::string& source);
+// The same for the JSON file at path.
+template <class Parse>
+auto load_json_file(const std::string& path, Parse parse) {
+  return load_json_text(read_text_file(path), path, parse);
+}
 
 // Strict JSON-reading helpers shared by scenario.cpp and report.cpp (not a stable API).
 namespace jsonio {
