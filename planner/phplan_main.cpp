@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   plan->add_option("--output", plan_cmd.output, "output directory (created when missing)");
   plan->add_option("--speed", plan_cmd.speed, "constant speed of every UAV, units per second");
   plan->add_option("--dt", plan_cmd.dt, "trajectory time step, seconds");
-  plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures");
+  plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures (accepted; figures come with render/)");
   plan->add_flag("--quiet", plan_cmd.quiet, "no progress on stderr");
 
   CLI::App* verify = app.add_subcommand("verify", "re-check every claim of a plan report against a scenario");

@@ -4,8 +4,6 @@
 
 namespace phplan {
 
-const char* to_string(PlanMode mode) { return mode == PlanMode::paper ? "paper" : "optimal"; }
-
 void progress(const PlanOptions& options, const std::string& line) {
   if (options.progress) options.progress(line);
 }

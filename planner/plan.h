@@ -21,7 +21,6 @@
 namespace phplan {
 
 enum class PlanMode { paper, optimal };
-const char* to_string(PlanMode mode);
 
 struct PlanOptions {
   PlanMode mode = PlanMode::optimal;
