@@ -40,16 +40,16 @@ double sampled_distance(const std::vector<Complex<double>>& a, const std::vector
   return d;
 }
 
-// For each UAV, the alternative that keeps farthest (sampled) from its neighbours' choices,
-// a few sweeps over the fleet; neighbours are the UAVs whose alternatives' boxes come within
-// `required`.
 struct SeparatedChoice {
   std::vector<std::size_t> chosen;
-  // A pair whose chosen paths come closer than `required` at a sampled instant: certain to
-  // fail (up to the rounding of the samples), so not worth certifying.
+  // A pair whose chosen paths come closer than `required` at a sampled instant: a real
+  // conflict (up to the rounding of the samples), so not worth certifying.
   std::optional<std::pair<int, int>> sampled_conflict;
 };
 
+// For each UAV, the alternative that keeps farthest (sampled) from its neighbours' choices,
+// a few sweeps over the fleet; neighbours are the UAVs whose alternatives' boxes come within
+// `required`.
 SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alternatives, double required) {
   const std::size_t n = alternatives.size();
   std::vector<std::array<double, 4>> boxes(n);
@@ -100,9 +100,9 @@ SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alte
 // target (the shortest path first, then the grid's, longest first), rays in log (c0, c5) on
 // the anchor's Hermite branch are followed until the length passes target, and the crossing
 // is solved; each solution is re-decided.
-std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& map, double target, int count) {
+std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& from, double target, int count) {
   std::vector<Candidate> out;
-  if (map.shortest.length > target * (1 + kCommonLengthTolerance)) return out;
+  if (from.shortest.length > target * (1 + kCommonLengthTolerance)) return out;
   const auto log_distance = [](const Candidate& a, const Candidate& b) {
     return std::hypot(std::log(a.c0 / b.c0), std::log(a.c5 / b.c5));
   };
@@ -111,8 +111,8 @@ std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& 
       if (log_distance(c, o) < kDistinct) return false;
     return true;
   };
-  std::vector<Candidate> anchors{map.shortest};
-  for (const Candidate& c : map.feasible)
+  std::vector<Candidate> anchors{from.shortest};
+  for (const Candidate& c : from.feasible)
     if (c.length <= target) anchors.push_back(c);
   std::stable_sort(anchors.begin() + 1, anchors.end(), [](const Candidate& a, const Candidate& b) { return a.length > b.length; });
   // Both speeds up first (the paper's way of lengthening), then one, then against each other.
