@@ -25,6 +25,7 @@ configure_file(kernel/version.h.in ${CMAKE_BINARY_DIR}/generated/phplan/version.
 
 add_subdirectory(kernel)
 add_subdirectory(planner)
+add_subdirectory(render)
 if(PHPLAN_BUILD_EXPERIMENTS)
   add_subdirectory(experiments)
 endif()

@@ -1,0 +1,21 @@
+# Off-screen figures (docs/render.md): a 2D scene drawn by OpenGL core profile through OSMesa,
+# text by FreeType, PNG by libpng. Independent of the kernel and planner.
+#
+# OSMesa alone provides the GL context and the GL entry points: never link libGL or libOpenGL
+# here, or the GL calls go through glvnd to no context and nothing draws.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+
+add_library(phplan_render STATIC
+  scene.cpp
+  ticks.cpp
+  tessellate.cpp
+  mesh.cpp
+  text.cpp
+  rasterize.cpp
+  gl_functions.cpp
+  osmesa_context.cpp
+  png.cpp)
+target_include_directories(phplan_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(phplan_render PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG)

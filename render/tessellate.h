@@ -1,0 +1,23 @@
+// Geometry to triangles, in figure pixels (docs/render.md). The core profile has no wide lines,
+// so strokes (butt caps, round joins, dashes) and fills are triangulated here. Internal.
+#pragma once
+
+#include <vector>
+
+#include "mesh.h"
+#include "scene.h"
+
+namespace phplan::render {
+
+// Sides for a circle of this pixel radius whose chords stay within a tenth of a pixel of it.
+int circle_sides(double radius_px);
+
+// A simple polygon of either orientation (ear clipping; concave is fine) as one shape.
+void fill_polygon(Mesh& mesh, std::vector<Point> vertices, Rgba color);
+
+// A polyline of `width` pixels as one shape. `dash` is {on, off, ...} in pixels along the line
+// (empty: solid); `closed` joins the last point back to the first.
+void stroke_polyline(Mesh& mesh, const std::vector<Point>& points, bool closed, double width,
+                     const std::vector<double>& dash, Rgba color);
+
+}  // namespace phplan::render
