@@ -25,4 +25,4 @@ target_include_directories(phplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phplan_planner PUBLIC phplan_kernel nlohmann_json::nlohmann_json)
 
 add_executable(phplan phplan_main.cpp)
-target_link_libraries(phplan PRIVATE phplan_planner CLI11::CLI11)
+target_link_libraries(phplan PRIVATE phplan_planner phplan_figures CLI11::CLI11)

@@ -5,6 +5,7 @@
 #include "hermite.h"
 #include "measures.h"
 #include "plan.h"
+#include "plan_figures.h"
 #include "plan_output.h"
 #include "report.h"
 #include "verify.h"
@@ -98,13 +99,20 @@ int run_plan(const PlanCommand& cmd) {
   if (!(std::isfinite(cmd.speed) && cmd.speed > 0)) throw InputError("--speed", "expected a finite number > 0");
   if (!(std::isfinite(cmd.dt) && cmd.dt > 0)) throw InputError("--dt", "expected a finite number > 0");
   const PlanReport report = plan_scenario(scenario, options);
-  write_outputs(cmd.output, compose_outputs(report, text, cmd.speed, cmd.dt));
+  PlanOutputs outputs = compose_outputs(report, text, cmd.speed, cmd.dt);
+  if (!cmd.no_figures)
+    for (auto& figure : figures::compose_figures(scenario, report)) outputs.files.push_back(std::move(figure));
+  write_outputs(cmd.output, outputs);
   if (!cmd.quiet) {
     std::cerr << "phplan: " << report.status;
     if (report.common_length) std::cerr << ", common length " << fixed(*report.common_length, 10);
     if (report.reason) std::cerr << ": " << *report.reason;
-    std::cerr << "\nphplan: wrote " << cmd.output << "/report.json, " << cmd.output << "/scenario.json"
-              << (report.status == "solved" ? ", and one <id>.csv trajectory per UAV" : "") << "\n";
+    std::cerr << "\nphplan: wrote into " << cmd.output << "/:";
+    std::size_t trajectories = 0;
+    for (const auto& [name, bytes] : outputs.files)
+      if (name.ends_with(".csv")) ++trajectories; else std::cerr << " " << name;
+    if (trajectories > 0) std::cerr << " and " << trajectories << " trajectories (<id>.csv)";
+    std::cerr << "\n";
   }
   return report.status == "solved" ? 0 : 1;
 }
@@ -179,7 +187,7 @@ int main(int argc, char** argv) {
   plan->add_option("--output", plan_cmd.output, "output directory (created when missing)");
   plan->add_option("--speed", plan_cmd.speed, "constant speed of every UAV, units per second");
   plan->add_option("--dt", plan_cmd.dt, "trajectory time step, seconds");
-  plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures (accepted; figures come with render/)");
+  plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures (plan.png, profiles.png)");
   plan->add_flag("--quiet", plan_cmd.quiet, "no progress on stderr");
 
   CLI::App* verify = app.add_subcommand("verify", "re-check every claim of a plan report against a scenario");

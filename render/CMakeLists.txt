@@ -19,3 +19,8 @@ add_library(phplan_render STATIC
   png.cpp)
 target_include_directories(phplan_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(phplan_render PRIVATE PkgConfig::OSMESA PkgConfig::FREETYPE PkgConfig::LIBPNG)
+
+# Figures of plans (plan.png, profiles.png, the paper's Figs. 5-8): the planner's reports drawn
+# as scenes.
+add_library(phplan_figures STATIC plan_figures.cpp)
+target_link_libraries(phplan_figures PUBLIC phplan_render phplan_planner)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build (Release), plan the embedded `paper` scenario
-# (or the scenario and options given) into ./out: report.json, scenario.json, one CSV per UAV.
+# (or the scenario and options given) into ./out: report.json, scenario.json, one CSV per UAV,
+# and the figures plan.png and profiles.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

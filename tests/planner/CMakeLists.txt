@@ -25,17 +25,20 @@ phplan_cli_test(verify_missing_file 2 "no-such-report\\.json" verify ${data}/gen
 
 # `phplan plan` end to end: what it leaves in the output directory for each outcome.
 function(phplan_plan_test name code)
-  cmake_parse_arguments(ARG "NOTHING;VERIFY" "OUTPUT" "FILES;ARGS" ${ARGN})
+  cmake_parse_arguments(ARG "NOTHING;VERIFY" "OUTPUT" "FILES;ABSENT;ARGS" ${ARGN})
   add_test(NAME cli.plan.${name}
            COMMAND ${CMAKE_COMMAND} -DPHPLAN=$<TARGET_FILE:phplan> "-DARGS=${ARG_ARGS}"
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/plan-${name} -DEXPECT_CODE=${code} "-DEXPECT_OUTPUT=${ARG_OUTPUT}"
-                   "-DEXPECT_FILES=${ARG_FILES}" -DEXPECT_NOTHING=${ARG_NOTHING} -DVERIFY=${ARG_VERIFY}
+                   "-DEXPECT_FILES=${ARG_FILES}" "-DEXPECT_ABSENT=${ARG_ABSENT}" -DEXPECT_NOTHING=${ARG_NOTHING} -DVERIFY=${ARG_VERIFY}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_plan.cmake)
 endfunction()
-phplan_plan_test(default_optimal 0 VERIFY FILES report.json scenario.json UAV1.csv UAV2.csv OUTPUT "solved, common length")
-phplan_plan_test(default_paper 0 VERIFY ARGS --mode paper --quiet FILES report.json scenario.json UAV1.csv UAV2.csv)
-phplan_plan_test(sample 0 VERIFY ARGS ${data}/two-uav-sample.json --quiet FILES report.json UAV1.csv UAV2.csv)
-phplan_plan_test(infeasible 1 ARGS ${data}/tight-scenario.json FILES report.json scenario.json OUTPUT "infeasible")
+phplan_plan_test(default_optimal 0 VERIFY FILES report.json scenario.json UAV1.csv UAV2.csv plan.png profiles.png
+                 OUTPUT "solved, common length.*plan.png profiles.png")
+phplan_plan_test(default_paper 0 VERIFY ARGS --mode paper --quiet --no-figures
+                 FILES report.json scenario.json UAV1.csv UAV2.csv ABSENT plan.png profiles.png)
+phplan_plan_test(sample 0 VERIFY ARGS ${data}/two-uav-sample.json --quiet FILES report.json UAV1.csv UAV2.csv plan.png)
+phplan_plan_test(infeasible 1 ARGS ${data}/tight-scenario.json FILES report.json scenario.json plan.png profiles.png
+                 ABSENT A.csv OUTPUT "infeasible")
 phplan_plan_test(bad_scenario 2 NOTHING ARGS ${data}/typo-scenario.json OUTPUT "uavs\\[0\\]\\.goal\\.heading_dg: unknown key")
 phplan_plan_test(missing_scenario 2 NOTHING ARGS ${data}/no-such-scenario.json OUTPUT "no-such-scenario\\.json")
 phplan_plan_test(bad_mode 2 NOTHING ARGS --mode best)

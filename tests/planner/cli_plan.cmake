@@ -1,6 +1,7 @@
 # Runs `phplan plan ... --output OUT` from a clean state and checks what it leaves behind:
 # cmake -DPHPLAN=path -DARGS="a;b" -DOUT=dir -DEXPECT_CODE=N [-DEXPECT_OUTPUT=regex]
-#       [-DEXPECT_FILES="report.json;..."] [-DEXPECT_NOTHING=ON] [-DVERIFY=ON] -P cli_plan.cmake
+#       [-DEXPECT_FILES="report.json;..."] [-DEXPECT_ABSENT="plan.png;..."] [-DEXPECT_NOTHING=ON]
+#       [-DVERIFY=ON] -P cli_plan.cmake
 file(REMOVE_RECURSE ${OUT})
 execute_process(COMMAND ${PHPLAN} plan ${ARGS} --output ${OUT} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code STREQUAL EXPECT_CODE)
@@ -15,6 +16,11 @@ endif()
 foreach(f IN LISTS EXPECT_FILES)
   if(NOT EXISTS ${OUT}/${f})
     message(FATAL_ERROR "missing output ${OUT}/${f}\nstderr:\n${err}")
+  endif()
+endforeach()
+foreach(f IN LISTS EXPECT_ABSENT)
+  if(EXISTS ${OUT}/${f})
+    message(FATAL_ERROR "unexpected output ${OUT}/${f}")
   endif()
 endforeach()
 if(VERIFY)

@@ -1,0 +1,431 @@
+#include "plan_figures.h"
+
+#include "measures.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <set>
+
+namespace phplan::figures {
+namespace {
+
+using render::Point;
+using render::Rgba;
+using render::Stroke;
+
+constexpr int kProfileRowHeight = 280;
+constexpr std::size_t kMaxProfileRows = 6;
+
+Point to_point(const Complex<double>& z) { return {z.re, z.im}; }
+
+std::string format(const char* fmt, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+Rgba with_alpha(Rgba c, std::uint8_t a) { return {c.r, c.g, c.b, a}; }
+Stroke solid(Rgba colour, double width) { return {colour, width, {}}; }
+
+// The path of a UAV as the segments it is flown along (a single quintic is one segment).
+std::vector<PHQuintic<double>> segments_of(const UavReport& uav) { return {uav.curve}; }
+
+struct PathPoint {
+  std::size_t segment;
+  double t;
+};
+
+// A point of a path by segment and parameter, with the arc length flown before it.
+struct Path {
+  std::vector<PHQuintic<double>> segments;
+  std::vector<double> start_length;  // arc length before each segment
+  double length = 0;
+
+  explicit Path(const UavReport& uav) : segments(segments_of(uav)) {
+    for (const auto& s : segments) {
+      start_length.push_back(length);
+      length += s.arc_length();
+    }
+  }
+  Point at(const PathPoint& p) const { return to_point(segments[p.segment].point(p.t)); }
+  double arc_length(const PathPoint& p) const { return start_length[p.segment] + segments[p.segment].arc_length(p.t); }
+};
+
+// The signed distance of the scenario's zones (negative inside) and the nearest boundary point;
+// binary64, for drawing only (the certificates decide).
+struct ZoneDistance {
+  double distance = std::numeric_limits<double>::infinity();
+  Point nearest;
+  int zone = -1;
+};
+
+ZoneDistance signed_distance(const Complex<double>& q, const Zone& zone) {
+  ZoneDistance d;
+  if (const auto* disc = std::get_if<DiscZone>(&zone)) {
+    const Complex<double> v = q - disc->center;
+    const double r = std::sqrt(norm2(v));
+    d.distance = r - disc->radius;
+    const Complex<double> u = r > 0 ? v / r : Complex<double>(1, 0);
+    d.nearest = to_point(disc->center + disc->radius * u);
+    return d;
+  }
+  const auto& vs = std::get<PolygonZone>(zone).vertices;
+  bool inside = false;
+  for (std::size_t i = 0, j = vs.size() - 1; i < vs.size(); j = i++) {
+    const Complex<double>& a = vs[j];
+    const Complex<double>& b = vs[i];
+    if ((a.im > q.im) != (b.im > q.im) && q.re < a.re + (q.im - a.im) * (b.re - a.re) / (b.im - a.im))
+      inside = !inside;
+    const Complex<double> e = b - a;
+    const double len2 = norm2(e);
+    const double u = len2 > 0 ? std::clamp(dot(q - a, e) / len2, 0.0, 1.0) : 0.0;
+    const Complex<double> p = a + u * e;
+    const double dist = std::sqrt(norm2(q - p));
+    if (dist < d.distance) {
+      d.distance = dist;
+      d.nearest = to_point(p);
+    }
+  }
+  if (inside) d.distance = -d.distance;
+  return d;
+}
+
+ZoneDistance signed_distance(const Complex<double>& q, const std::vector<Zone>& zones) {
+  ZoneDistance best;
+  for (std::size_t k = 0; k < zones.size(); ++k) {
+    ZoneDistance d = signed_distance(q, zones[k]);
+    if (d.distance < best.distance) {
+      best = d;
+      best.zone = static_cast<int>(k);
+    }
+  }
+  return best;
+}
+
+// The parameter minimising f on a path: dense samples, then golden section around the best.
+template <class F>
+PathPoint argmin_on_path(const Path& path, F f) {
+  constexpr int kSamples = 400;
+  PathPoint best{0, 0};
+  double best_value = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < path.segments.size(); ++k)
+    for (int i = 0; i <= kSamples; ++i) {
+      const PathPoint p{k, double(i) / kSamples};
+      const double v = f(p);
+      if (v < best_value) best_value = v, best = p;
+    }
+  double lo = std::max(0.0, best.t - 1.0 / kSamples), hi = std::min(1.0, best.t + 1.0 / kSamples);
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int i = 0; i < 60; ++i) {
+    const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+    if (f({best.segment, a}) < f({best.segment, b})) hi = b; else lo = a;
+  }
+  const PathPoint refined{best.segment, (lo + hi) / 2};
+  return f(refined) < best_value ? refined : best;
+}
+
+// World bounds of everything a scene draws.
+struct Bounds {
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  void add(Point p) {
+    xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+  }
+  void add_disc(Point c, double r) { add({c.x - r, c.y - r}), add({c.x + r, c.y + r}); }
+  double span() const { return std::max({xmax - xmin, ymax - ymin, 1e-9}); }
+};
+
+Point pose_point(const Pose& p) { return {p.x, p.y}; }
+
+std::array<Point, 2> tangent_circle_centres(const Pose& p, double rho) {
+  const double nx = -std::sin(p.heading), ny = std::cos(p.heading);
+  return {Point{p.x + rho * nx, p.y + rho * ny}, Point{p.x - rho * nx, p.y - rho * ny}};
+}
+
+const UavSpec* spec_of(const Scenario& scenario, const std::string& id) {
+  for (const UavSpec& s : scenario.uavs)
+    if (s.id == id) return &s;
+  return nullptr;
+}
+
+std::string length_label(const UavReport& uav, const Path& path, const std::string& note) {
+  std::string label = uav.id + ": L = " + format("%.2f", path.length);
+  if (path.segments.size() > 1) label += " (" + std::to_string(path.segments.size()) + " segments)";
+  if (!note.empty()) label += " " + note;
+  if (uav.clearance && std::isfinite(uav.clearance->lower)) label += ", clearance " + format("%.3f", uav.clearance->lower);
+  return label;
+}
+
+// The text saying which constraint a certificate proves broken, at its witness.
+std::string witness_label(const std::string& what, double t) { return what + " at t = " + format("%.3f", t); }
+
+void draw_zones(render::Axes& axes, const Scenario& scenario) {
+  const Stroke edge = solid(with_alpha(kZoneFill, 255), 1.5);
+  for (std::size_t k = 0; k < scenario.zones.size(); ++k) {
+    Point label;
+    if (const auto* disc = std::get_if<DiscZone>(&scenario.zones[k])) {
+      axes.fill_disc(to_point(disc->center), disc->radius, kZoneFill);
+      axes.circle(to_point(disc->center), disc->radius, edge);
+      label = to_point(disc->center);
+    } else {
+      std::vector<Point> vs;
+      for (const auto& v : std::get<PolygonZone>(scenario.zones[k]).vertices) vs.push_back(to_point(v));
+      axes.fill_polygon(vs, kZoneFill);
+      vs.push_back(vs.front());
+      axes.polyline(vs, edge);
+      for (const Point& v : vs) label.x += v.x / vs.size(), label.y += v.y / vs.size();
+    }
+    axes.text(label, scenario.zone_ids[k], {60, 60, 70, 255}, 12, render::Anchor::center);
+  }
+}
+
+}  // namespace
+
+render::Rgba uav_colour(std::size_t i) {
+  static constexpr Rgba kPalette[] = {{31, 119, 180, 255}, {255, 127, 14, 255}, {44, 160, 44, 255},
+                                      {214, 39, 40, 255},  {148, 103, 189, 255}, {140, 86, 75, 255},
+                                      {227, 119, 194, 255}, {188, 189, 34, 255}, {23, 190, 207, 255},
+                                      {0, 0, 128, 255}};
+  if (i < std::size(kPalette)) return kPalette[i];
+  // Golden-angle hues, alternately dark and bright so that neighbours differ in lightness too
+  // (and from the palette above, whose colours are mid-bright).
+  const double h = std::fmod(double(i) * 0.618033988749895, 1.0) * 6;
+  const int sector = static_cast<int>(h);
+  const double f = h - sector, v = i % 2 == 0 ? 0.55 : 0.95, s = 0.9;
+  const double p = v * (1 - s), q = v * (1 - s * f), u = v * (1 - s * (1 - f));
+  const double rgb[6][3] = {{v, u, p}, {q, v, p}, {p, v, u}, {p, q, v}, {u, p, v}, {v, p, q}};
+  const auto c = [](double x) { return static_cast<std::uint8_t>(std::lround(x * 255)); };
+  return {c(rgb[sector][0]), c(rgb[sector][1]), c(rgb[sector][2]), 255};
+}
+
+DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& uavs, const SceneOptions& options) {
+  std::vector<Path> paths;
+  for (const UavReport& u : uavs) paths.emplace_back(u);
+
+  Bounds bounds;
+  for (const Zone& z : scenario.zones) {
+    if (const auto* disc = std::get_if<DiscZone>(&z)) bounds.add_disc(to_point(disc->center), disc->radius);
+    else for (const auto& v : std::get<PolygonZone>(z).vertices) bounds.add(to_point(v));
+  }
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    for (const auto& seg : paths[i].segments)
+      for (int k = 0; k <= 64; ++k) bounds.add(to_point(seg.point(k / 64.0)));
+    if (const UavSpec* spec = spec_of(scenario, uavs[i].id); spec && options.tangent_circles)
+      for (const Pose& p : {spec->start, spec->goal})
+        for (Point c : tangent_circle_centres(p, spec->min_turn_radius)) bounds.add_disc(c, spec->min_turn_radius);
+  }
+  const double pad = 0.06 * bounds.span();
+  // Room below for the key to the marks, above for the legend.
+  const int legend_rows = static_cast<int>(std::min<std::size_t>(uavs.size(), 8)) + 1;
+  const double legend_room = (legend_rows * 20.0 + 20) / options.height * bounds.span();
+
+  render::Figure figure(options.width, options.height, kBackground);
+  render::Axes& axes = figure.add_axes({70, 50, options.width - 100, options.height - 110});
+  axes.set_equal_aspect(true);
+  axes.set_limits(bounds.xmin - pad, bounds.xmax + pad, bounds.ymin - 2 * pad, bounds.ymax + pad + legend_room);
+  axes.set_title(options.title);
+  axes.set_labels("x", "y");
+  draw_zones(axes, scenario);
+  const double unit = bounds.span() / options.width;  // about one pixel, in world units
+
+  for (std::size_t i = 0; i < uavs.size(); ++i) {
+    const UavReport& uav = uavs[i];
+    const Path& path = paths[i];
+    const Rgba colour = uav_colour(i);
+    const UavSpec* spec = spec_of(scenario, uav.id);
+    if (spec && options.tangent_circles)
+      for (const Pose& p : {spec->start, spec->goal})
+        for (Point c : tangent_circle_centres(p, spec->min_turn_radius))
+          axes.circle(c, spec->min_turn_radius, solid(with_alpha(colour, 90), 1.0));
+    for (const auto& seg : path.segments) {
+      if (spec && options.offsets && spec->safety_margin > 0)
+        for (double side : {1.0, -1.0}) {
+          const double d = side * spec->safety_margin;
+          axes.curve([&seg, d](double t) { return to_point(seg.point(t) + d * seg.unit_normal(t)); }, 0, 1,
+                     Stroke{with_alpha(colour, 200), 1.2, {7, 5}});
+        }
+      axes.curve([&seg](double t) { return to_point(seg.point(t)); }, 0, 1, solid(colour, 2.5));
+    }
+    for (std::size_t k = 1; k < path.segments.size(); ++k)
+      axes.marker(to_point(path.segments[k].start()), render::Marker::square, colour, 8);
+    if (spec) {
+      axes.pose(pose_point(spec->start), spec->start.heading, colour);
+      axes.pose(pose_point(spec->goal), spec->goal.heading, colour);
+      axes.text({spec->start.x + 8 * unit, spec->start.y - 18 * unit}, uav.id + " start", colour, 12);
+    }
+    axes.legend(length_label(uav, path, i < options.legend_notes.size() ? options.legend_notes[i] : ""),
+                solid(colour, 2.5));
+
+    // Broken constraints at their certified witnesses (single-segment witnesses are parameters
+    // of the first segment).
+    const auto mark = [&](double t, const std::string& text) {
+      const Point p = path.at({0, t});
+      axes.marker(p, render::Marker::cross, kViolation, 14);
+      axes.text({p.x + 9 * unit, p.y + 9 * unit}, text, kViolation, 12);
+    };
+    if (uav.curvature && !uav.curvature->certified && uav.curvature->witness_t)
+      mark(*uav.curvature->witness_t, uav.curvature->cusp ? witness_label("cusp", *uav.curvature->witness_t)
+                                                           : witness_label("|κ| > 1/ρ", *uav.curvature->witness_t));
+    if (uav.clearance && !uav.clearance->certified && uav.clearance->witness_t) {
+      const std::string zone = uav.nearest_zone_id ? " " + *uav.nearest_zone_id : std::string();
+      mark(*uav.clearance->witness_t, witness_label(uav.clearance->upper < 0 ? "enters" + zone : "inside the margin of" + zone,
+                                                    *uav.clearance->witness_t));
+    }
+
+    if (options.closest_approach && !scenario.zones.empty()) {
+      const PathPoint p = argmin_on_path(path, [&](const PathPoint& q) {
+        return signed_distance(path.segments[q.segment].point(q.t), scenario.zones).distance;
+      });
+      const ZoneDistance d = signed_distance(path.segments[p.segment].point(p.t), scenario.zones);
+      // The line to the zone only where the approach is close: far ones would cross the scene.
+      if (d.distance < std::max(3 * (spec ? spec->safety_margin : 0), 0.1 * bounds.span()))
+        axes.polyline({path.at(p), d.nearest}, solid(kViolation, 1.0));
+      axes.marker(path.at(p), render::Marker::ring, kViolation, 11);
+    }
+    if (options.closest_approach && uav.curvature) {
+      double argmax = 0;
+      max_abs_curvature_estimate(path.segments[0], &argmax);
+      axes.marker(path.at({0, argmax}), render::Marker::square, kViolation, 8);
+    }
+  }
+
+  if (options.separation) {
+    const Path* a = nullptr;
+    const Path* b = nullptr;
+    for (std::size_t i = 0; i < uavs.size(); ++i) {
+      if (uavs[i].id == options.separation->first) a = &paths[i];
+      if (uavs[i].id == options.separation->second) b = &paths[i];
+    }
+    if (a && b && a->segments.size() == 1 && b->segments.size() == 1) {
+      const ArcLengthInverse ta(a->segments[0]), tb(b->segments[0]);
+      const double common = std::min(ta.length(), tb.length());
+      const auto points = [&](double s) {
+        return std::pair{to_point(a->segments[0].point(ta(s))), to_point(b->segments[0].point(tb(s)))};
+      };
+      double best_s = 0, best = std::numeric_limits<double>::infinity();
+      for (int k = 0; k <= 2000; ++k) {
+        const auto [p, q] = points(common * k / 2000);
+        if (const double d = std::hypot(p.x - q.x, p.y - q.y); d < best) best = d, best_s = common * k / 2000;
+      }
+      const auto [p, q] = points(best_s);
+      axes.polyline({p, q}, Stroke{kViolation, 1.2, {3, 3}});
+      axes.marker(p, render::Marker::dot, kViolation, 7);
+      axes.marker(q, render::Marker::dot, kViolation, 7);
+      axes.text({(p.x + q.x) / 2 + 8 * unit, (p.y + q.y) / 2}, "closest approach " + format("%.3f", best) +
+                " at s = " + format("%.2f", best_s), kViolation, 12);
+    }
+  }
+
+  if (options.offsets) axes.legend("±d_s offsets", Stroke{{90, 90, 90, 220}, 1.2, {7, 5}});
+  if (options.tangent_circles) axes.legend("tangent circles, radius ρ", solid({90, 90, 90, 120}, 1.0));
+  axes.text({bounds.xmin - pad * 0.8, bounds.ymin - 1.6 * pad},
+            "○ closest approach to a zone   □ largest |κ|   × broken constraint at its certified witness",
+            {60, 60, 60, 255}, 12);
+
+  DrawnFigure drawn{figure.render(), {axes}};
+  return drawn;
+}
+
+DrawnFigure draw_profiles(const Scenario& scenario, const std::vector<UavReport>& uavs, const std::string& title) {
+  const bool one_row_each = uavs.size() <= kMaxProfileRows;
+  const std::size_t rows = one_row_each ? std::max<std::size_t>(uavs.size(), 1) : 1;
+  const int width = 1200, height = 40 + static_cast<int>(rows) * kProfileRowHeight;
+  render::Figure figure(width, height, kBackground);
+  figure.set_title(title);
+  std::vector<Path> paths;
+  for (const UavReport& u : uavs) paths.emplace_back(u);
+  DrawnFigure drawn;
+
+  for (std::size_t row = 0; row < rows; ++row) {
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < uavs.size(); ++i)
+      if (!one_row_each || i == row) members.push_back(i);
+    const int top = 40 + static_cast<int>(row) * kProfileRowHeight;
+    render::Axes& kappa = figure.add_axes({70, top + 25, width / 2 - 110, kProfileRowHeight - 75});
+    render::Axes& clear = figure.add_axes({width / 2 + 60, top + 25, width / 2 - 110, kProfileRowHeight - 75});
+    const std::string who = one_row_each && !members.empty() ? uavs[members[0]].id + ": " : std::string();
+    kappa.set_title(who + "signed curvature κ(s), bounds ±1/ρ");
+    kappa.set_labels("arc length s", "κ");
+    clear.set_title(who + "signed clearance to the zones, margin d_s");
+    clear.set_labels("arc length s", "clearance");
+
+    double s_max = 1e-9, k_max = 0, c_min = 0, c_max = 0, d_max = 0;
+    std::set<double> rhos, margins;
+    for (std::size_t i : members) {
+      s_max = std::max(s_max, paths[i].length);
+      if (const UavSpec* spec = spec_of(scenario, uavs[i].id)) {
+        rhos.insert(spec->min_turn_radius);
+        margins.insert(spec->safety_margin);
+        k_max = std::max(k_max, 1 / spec->min_turn_radius);
+        d_max = std::max(d_max, spec->safety_margin);
+      }
+      for (const auto& seg : paths[i].segments) {
+        const double k = max_abs_curvature_estimate(seg);
+        if (std::isfinite(k)) k_max = std::max(k_max, k);
+      }
+    }
+    k_max *= 1.15;
+    // The clearance axis shows the neighbourhood of 0 and d_s; far-away stretches are clipped.
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t i : members)
+      for (const auto& seg : paths[i].segments)
+        for (int k = 0; k <= 200; ++k) lowest = std::min(lowest, signed_distance(seg.point(k / 200.0), scenario.zones).distance);
+    const bool zones = !scenario.zones.empty();
+    if (zones) {
+      c_max = std::max(3 * d_max, lowest + 2 * d_max) + 1;
+      c_min = std::min(0.0, lowest) - 0.08 * (c_max - std::min(0.0, lowest));
+    } else {
+      c_min = -1, c_max = 1;
+    }
+    kappa.set_limits(0, s_max, -k_max, k_max);
+    clear.set_limits(0, s_max, c_min, c_max);
+
+    for (double rho : rhos)
+      for (double side : {1.0, -1.0}) kappa.horizontal_line(side / rho, Stroke{kViolation, 1.2, {6, 4}});
+    kappa.horizontal_line(0, solid({170, 170, 170, 255}, 1.0));
+    if (zones) {
+      clear.horizontal_line(0, solid({170, 170, 170, 255}, 1.0));
+      for (double d : margins) clear.horizontal_line(d, Stroke{kViolation, 1.2, {6, 4}});
+    } else {
+      clear.text({s_max / 2, 0}, "no zones", {60, 60, 60, 255}, 14, render::Anchor::center);
+    }
+
+    for (std::size_t i : members) {
+      const Rgba colour = uav_colour(i);
+      const Path& path = paths[i];
+      for (std::size_t k = 0; k < path.segments.size(); ++k) {
+        const PHQuintic<double>& seg = path.segments[k];
+        const double s0 = path.start_length[k];
+        kappa.curve([&seg, s0, k_max](double t) {
+          return Point{s0 + seg.arc_length(t), std::clamp(seg.curvature(t), -k_max, k_max)};
+        }, 0, 1, solid(colour, 2.0));
+        if (zones)
+          clear.curve([&seg, s0, c_min, c_max, &scenario](double t) {
+            return Point{s0 + seg.arc_length(t),
+                         std::clamp(signed_distance(seg.point(t), scenario.zones).distance, c_min, c_max)};
+          }, 0, 1, solid(colour, 2.0));
+      }
+      if (!one_row_each) kappa.legend(uavs[i].id, solid(colour, 2.0));
+    }
+    drawn.axes.push_back(kappa);
+    drawn.axes.push_back(clear);
+  }
+  drawn.image = figure.render();
+  return drawn;
+}
+
+std::vector<std::pair<std::string, std::string>> compose_figures(const Scenario& scenario, const PlanReport& report) {
+  std::string title = scenario.name + " - " + report.mode.value_or("plan") + " mode, " + report.status;
+  if (report.common_length) title += ", common length " + format("%.4f", *report.common_length);
+  SceneOptions options;
+  options.title = title;
+  options.separation = report.separation_pair;
+  return {{"plan.png", render::encode_png(draw_scene(scenario, report.uavs, options).image)},
+          {"profiles.png", render::encode_png(draw_profiles(scenario, report.uavs, title).image)}};
+}
+
+}  // namespace phplan::figures

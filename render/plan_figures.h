@@ -1,0 +1,54 @@
+// Figures of plans (docs/render.md): the scene of a plan's paths over its scenario, and the
+// curvature and clearance profiles along each path. Drawn from a report alone (plus its
+// scenario), so any stage of a paper-mode plan, or a report read back from disk, can be shown.
+#pragma once
+
+#include "report.h"
+#include "scenario.h"
+#include "scene.h"
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace phplan::figures {
+
+// The colours figures use; tests look for them at the pixels where things are drawn.
+inline constexpr render::Rgba kBackground{255, 255, 255, 255};
+inline constexpr render::Rgba kZoneFill{120, 120, 130, 110};
+inline constexpr render::Rgba kViolation{0, 0, 0, 255};
+// Path colour of the i-th UAV: ten distinguishable hues, then evenly spread hues.
+render::Rgba uav_colour(std::size_t i);
+
+struct SceneOptions {
+  std::string title;
+  bool offsets = true;          // r +- d_s N, dashed
+  bool tangent_circles = true;  // radius rho, both sides, at start and goal
+  bool closest_approach = true; // where each certificate's minimum is attained
+  // Shown after each UAV's length in the legend, e.g. "(paper 42.57)"; indexed like the UAVs.
+  std::vector<std::string> legend_notes;
+  // The pair of UAVs whose separation is tightest: their closest approach at equal arc length.
+  std::optional<std::pair<std::string, std::string>> separation;
+  int width = 1200, height = 900;
+};
+
+// A rendered figure with the views its pixels were drawn in (for tests and annotations).
+struct DrawnFigure {
+  render::Image image;
+  std::vector<render::Axes> axes;  // the scene: one; profiles: a curvature and a clearance axes per row
+};
+
+// The paths of `uavs` (a plan's final UAVs or one stage's) over the scenario's zones: poses,
+// tangent circles, paths, offsets, every broken constraint marked at its certified witness,
+// every certificate's closest approach, the separation pair's closest approach.
+DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& uavs, const SceneOptions& options);
+
+// Per UAV (one row each; one shared row for more than six UAVs): signed curvature against arc
+// length with the +-1/rho bounds, and signed clearance against arc length with the d_s line.
+DrawnFigure draw_profiles(const Scenario& scenario, const std::vector<UavReport>& uavs, const std::string& title);
+
+// plan.png and profiles.png of a plan, as PNG bytes.
+std::vector<std::pair<std::string, std::string>> compose_figures(const Scenario& scenario, const PlanReport& report);
+
+}  // namespace phplan::figures

@@ -1,0 +1,16 @@
+# Runs a figure-writing command into a clean directory and checks that each expected file is
+# there and is a PNG: cmake "-DCOMMAND=prog;args" -DOUT=dir "-DFILES=a.png;b.png" -P check_figures.cmake
+file(REMOVE_RECURSE ${OUT})
+execute_process(COMMAND ${COMMAND} --output ${OUT} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT code STREQUAL "0")
+  message(FATAL_ERROR "exit code ${code}\nstdout:\n${out}\nstderr:\n${err}")
+endif()
+foreach(f IN LISTS FILES)
+  if(NOT EXISTS ${OUT}/${f})
+    message(FATAL_ERROR "missing ${OUT}/${f}")
+  endif()
+  file(READ ${OUT}/${f} signature LIMIT 8 HEX)
+  if(NOT signature STREQUAL "89504e470d0a1a0a")
+    message(FATAL_ERROR "${OUT}/${f} is not a PNG (starts with ${signature})")
+  endif()
+endforeach()
