@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 option(PHPLAN_BUILD_TESTS "Build the test suite" ON)
 option(PHPLAN_BUILD_EXPERIMENTS "Build experiments and benchmarks" ON)
+include(GNUInstallDirs)
 
 # CGAL's interval arithmetic changes the rounding mode; it needs strict IEEE semantics.
 add_compile_options(-Wall -Wextra -frounding-math)
@@ -21,10 +22,50 @@ pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-configure_file(kernel/version.h.in ${CMAKE_BINARY_DIR}/generated/phplan/version.h @ONLY)
+# The Python module (python/): on by default when Debian's pybind11 and a python3 with
+# development files are there. Debian's pybind11 and numpy are built for Debian's python3, so
+# that one is preferred over another python3 first on PATH (e.g. pyenv's); -DPython3_EXECUTABLE
+# chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+option(PHPLAN_BUILD_PYTHON "Build the Python module phplan (needs pybind11)" ${pybind11_FOUND})
+
+# The installed headers are include/phplan/<name>.h. In the build tree, generated/phplan/<name>.h
+# includes the source header, so that <phplan/name.h> works there too, and a source header
+# included both ways is still included once.
+set(PHPLAN_GENERATED_INCLUDE ${CMAKE_BINARY_DIR}/generated)
+configure_file(kernel/version.h.in ${PHPLAN_GENERATED_INCLUDE}/phplan/version.h @ONLY)
+install(FILES ${PHPLAN_GENERATED_INCLUDE}/phplan/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phplan)
+function(phplan_public_headers)
+  foreach(header IN LISTS ARGN)
+    file(CONFIGURE OUTPUT ${PHPLAN_GENERATED_INCLUDE}/phplan/${header}
+         CONTENT "// Generated: the build tree's <phplan/${header}>.\n#include \"${CMAKE_CURRENT_SOURCE_DIR}/${header}\"\n")
+    install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phplan)
+  endforeach()
+endfunction()
 
 add_subdirectory(kernel)
 add_subdirectory(planner)
+if(PHPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# The CMake package: find_package(phplan 0.1) gives phplan::kernel and phplan::planner
+# (docs/library.md). 0.x releases are compatible within a minor version.
+include(CMakePackageConfigHelpers)
+set(PHPLAN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/phplan)
+install(EXPORT phplanTargets NAMESPACE phplan:: DESTINATION ${PHPLAN_CMAKE_DIR})
+configure_package_config_file(cmake/phplanConfig.cmake.in ${CMAKE_BINARY_DIR}/phplanConfig.cmake
+                              INSTALL_DESTINATION ${PHPLAN_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/phplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/phplanConfig.cmake ${CMAKE_BINARY_DIR}/phplanConfigVersion.cmake
+        DESTINATION ${PHPLAN_CMAKE_DIR})
+
 if(PHPLAN_BUILD_EXPERIMENTS)
   add_subdirectory(experiments)
 endif()

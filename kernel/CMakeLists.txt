@@ -10,5 +10,18 @@ add_library(phplan_kernel STATIC
   clearance_certificate.cpp
   separation_certificate.cpp
   paper_offset_test.cpp)
-target_include_directories(phplan_kernel PUBLIC ${CMAKE_SOURCE_DIR}/kernel ${CMAKE_BINARY_DIR}/generated)
+add_library(phplan::kernel ALIAS phplan_kernel)
+# Position-independent: it is linked into the Python module (and may be into users' shared
+# libraries).
+set_target_properties(phplan_kernel PROPERTIES EXPORT_NAME kernel POSITION_INDEPENDENT_CODE ON)
+# In the tree, sources include headers by bare name; users include <phplan/name.h>.
+target_include_directories(phplan_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                           $<BUILD_INTERFACE:${PHPLAN_GENERATED_INCLUDE}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(phplan_kernel PUBLIC CGAL::CGAL PkgConfig::GMPXX PkgConfig::MPFR quadmath)
+# Code that instantiates the interval templates of the headers needs strict IEEE semantics too.
+target_compile_options(phplan_kernel PUBLIC -frounding-math)
+target_compile_features(phplan_kernel PUBLIC cxx_std_20)
+install(TARGETS phplan_kernel EXPORT phplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The public surface (docs/library.md). real_roots.h, nonnegativity.h, curve_piece.h and
+# offset.h are internals of the certificates and stay private.
+phplan_public_headers(number.h bernstein.h ph_quintic.h zone.h hermite.h measures.h dubins.h certificates.h)

@@ -39,6 +39,10 @@ std::vector<Cl> preimage_roots(const PowerPreimage& p) {
 
 }  // namespace
 
+double exact_arc_length(const PHQuintic<double>& curve) {
+  return round_to_nearest(curve.convert<Rational>().arc_length());
+}
+
 ArcLengthInverse::ArcLengthInverse(const PHQuintic<double>& curve) {
   const PHQuintic<Rational> exact = curve.convert<Rational>();
   const std::vector<Rational> a = exact.arc_length_polynomial().to_power();

@@ -28,6 +28,10 @@ class ArcLengthInverse {
 };
 double parameter_at_arc_length(const PHQuintic<double>& curve, double s);
 
+// The exact rational arc length of the curve's exact defining data, rounded to nearest (the
+// `length` a report states; GMP's get_d would truncate).
+double exact_arc_length(const PHQuintic<double>& curve);
+
 // Bending energy E = integral of kappa^2 ds = integral 4 Im(conj(w) w')^2 / sigma^3 dt, in
 // closed form by partial fractions over the roots of sigma = w conj(w). +infinity when w
 // vanishes on [0, 1] (a cusp).

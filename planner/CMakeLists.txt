@@ -20,9 +20,17 @@ add_library(phplan_planner STATIC
   plan.cpp
   trajectory.cpp
   plan_output.cpp
+  sweep.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
-target_include_directories(phplan_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(phplan::planner ALIAS phplan_planner)
+set_target_properties(phplan_planner PROPERTIES EXPORT_NAME planner POSITION_INDEPENDENT_CODE ON)
+target_include_directories(phplan_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(phplan_planner PUBLIC phplan_kernel nlohmann_json::nlohmann_json)
+install(TARGETS phplan_planner EXPORT phplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The public surface (docs/library.md); the planning internals (uav_problem.h, path_search.h,
+# zone_index.h, fleet_separation.h, common_length.h, plan_stages.h) stay private.
+phplan_public_headers(scenario.h report.h plan.h verify.h trajectory.h plan_output.h sweep.h)
 
 add_executable(phplan phplan_main.cpp)
 target_link_libraries(phplan PRIVATE phplan_planner CLI11::CLI11)
+install(TARGETS phplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -94,7 +94,7 @@ Candidate least_violating(const UavProblem& problem, const FeasibleMap& map) {
 PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>& problems, const PlanOptions& options) {
   PlanReport report;
   report.scenario = scenario.name;
-  report.mode = "optimal";
+  report.mode = to_string(PlanMode::optimal);
   const std::size_t n = problems.size();
 
   std::vector<FeasibleMap> maps;

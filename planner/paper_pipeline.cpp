@@ -31,7 +31,7 @@ std::string number(double v) {
 PlanReport plan_paper(const Scenario& scenario, const std::vector<UavProblem>& problems, const PlanOptions& options) {
   PlanReport report;
   report.scenario = scenario.name;
-  report.mode = "paper";
+  report.mode = to_string(PlanMode::paper);
   const std::size_t n = problems.size();
   std::vector<Candidate> current(n);
 

@@ -1,19 +1,23 @@
 // The phplan command line: `phplan plan` (the main job), `phplan verify` (re-check a plan
-// report), `phplan hermite` (inspect the kernel), `phplan --version`. Exit codes: 0 success
-// (solved, or every claim holds), 1 infeasible or a claim does not hold, 2 bad input (nothing
-// written), 3 the outputs could not be written.
+// report), `phplan sweep` (plan a folder of scenarios), `phplan hermite` (inspect the kernel),
+// `phplan --version`. Exit codes: 0 success (solved, or every claim holds), 1 infeasible or a
+// claim does not hold, 2 bad input (nothing written), 3 the outputs could not be written; a
+// sweep's are in run_sweep_command.
 #include "hermite.h"
 #include "measures.h"
 #include "plan.h"
 #include "plan_output.h"
 #include "report.h"
+#include "sweep.h"
 #include "verify.h"
 
 #include <phplan/version.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -75,7 +79,7 @@ struct PlanCommand {
   std::string mode = "optimal";
   std::string output = "out";
   double speed = 1, dt = 0.1;
-  bool no_figures = false, quiet = false;
+  bool no_figures = false, quiet = false, timing = false;
 };
 
 // The scenario's text exactly as given (it is copied to the output directory) and its parse.
@@ -92,13 +96,17 @@ int run_plan(const PlanCommand& cmd) {
   const auto [text, scenario] = scenario_of(cmd);
   for (const std::string& w : scenario.warnings) std::cerr << "phplan: warning: " << w << "\n";
   PlanOptions options;
-  options.mode = cmd.mode == "paper" ? PlanMode::paper : PlanMode::optimal;
+  options.mode = parse_plan_mode(cmd.mode, "--mode");
   if (!cmd.quiet) options.progress = [](const std::string& line) { std::cerr << "phplan: " << line << "\n"; };
   // Checked before planning too, so that a bad option costs no planning time.
   if (!(std::isfinite(cmd.speed) && cmd.speed > 0)) throw InputError("--speed", "expected a finite number > 0");
   if (!(std::isfinite(cmd.dt) && cmd.dt > 0)) throw InputError("--dt", "expected a finite number > 0");
+  const auto begin = std::chrono::steady_clock::now();
   const PlanReport report = plan_scenario(scenario, options);
-  write_outputs(cmd.output, compose_outputs(report, text, cmd.speed, cmd.dt));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  PlanOutputs outputs = compose_outputs(report, text, cmd.speed, cmd.dt);
+  if (cmd.timing) add_timing(outputs, seconds);
+  write_outputs(cmd.output, outputs);
   if (!cmd.quiet) {
     std::cerr << "phplan: " << report.status;
     if (report.common_length) std::cerr << ", common length " << fixed(*report.common_length, 10);
@@ -114,23 +122,7 @@ int run_verify(const std::string& scenario_path, const std::string& report_path,
   const PlanReport report = load_report(report_path);
   const Verification v = verify_report(scenario, report);
   if (json) {
-    nlohmann::ordered_json out;
-    out["scenario"] = scenario.name;
-    out["ok"] = v.ok();
-    out["uavs"] = nlohmann::ordered_json::array();
-    for (const VerifiedUav& u : v.uavs) out["uavs"].push_back(to_ordered_json(u.uav));
-    out["equal_lengths"] = v.equal_lengths;
-    out["length_spread"] = v.length_spread;
-    out["separation"] = nlohmann::ordered_json::array();
-    for (std::size_t i = 0; i < v.separations.size(); ++i) {
-      const auto& s = v.separations[i];
-      nlohmann::ordered_json j{{"lower", s.lower}, {"upper", s.upper}, {"required", s.required},
-                               {"pair", {v.pairs[i].first, v.pairs[i].second}}, {"certified", s.certified}};
-      if (s.witness_s) j["witness_s"] = *s.witness_s;
-      out["separation"].push_back(j);
-    }
-    out["failures"] = v.failures;
-    std::cout << out.dump(2) << "\n";
+    std::cout << to_ordered_json(v, scenario.name).dump(2) << "\n";
   } else {
     std::printf("%-10s %-14s %-24s %-24s %s\n", "uav", "length", "max |kappa| (limit)", "min clearance (req.)", "pose");
     for (const VerifiedUav& u : v.uavs) {
@@ -150,6 +142,56 @@ int run_verify(const std::string& scenario_path, const std::string& report_path,
     std::printf("%s\n", v.ok() ? "all claims hold" : "some claims do not hold");
   }
   return v.ok() ? 0 : 1;
+}
+
+struct SweepCommand {
+  std::string scenario_dir, output, merge;  // merge: summarise the plans in this folder
+  std::string mode = "optimal";
+  double speed = 1, dt = 0.1;
+  unsigned jobs = 0;
+  bool quiet = false;
+};
+
+// Exit codes: 0 every scenario planned (solved or infeasible: both are results), 1 a merge found
+// scenarios not planned yet, 2 bad input (a scenario, or the command: then nothing is written),
+// 3 outputs that could not be written; the largest that applies. The summary is written in
+// every case but a bad command.
+int run_sweep_command(const SweepCommand& cmd) {
+  SweepSummary summary;
+  std::string output = cmd.output;
+  if (!cmd.merge.empty()) {
+    if (!cmd.output.empty()) throw InputError("--output", "not with --merge (the summary goes to MERGE_DIR/summary.csv)");
+    output = cmd.merge;
+    summary = merge_sweep(cmd.merge, cmd.scenario_dir);
+  } else {
+    if (cmd.scenario_dir.empty()) throw InputError("DIR", "the folder of scenarios to plan is required (or --merge)");
+    if (cmd.output.empty()) throw InputError("--output", "required: the folder the plans go to");
+    SweepOptions options;
+    options.mode = parse_plan_mode(cmd.mode, "--mode");
+    options.speed = cmd.speed;
+    options.dt = cmd.dt;
+    options.jobs = cmd.jobs;
+    const bool tty = isatty(STDERR_FILENO);
+    if (!cmd.quiet)
+      options.progress = [tty](const SweepCounts& counts, const SweepRow& row) {
+        if (tty) {  // one bar, redrawn in place
+          std::cerr << "\r" << progress_bar(counts) << std::flush;
+        } else {  // a log: one line per scenario
+          std::cerr << "phplan: " << counts.done << "/" << counts.total << " " << row.scenario << ": "
+                    << to_string(row.status) << (row.resumed ? " (resumed)" : "") << "\n";
+        }
+      };
+    summary = run_sweep(cmd.scenario_dir, cmd.output, options);
+    if (!cmd.quiet && tty) std::cerr << "\n";
+  }
+  write_summary(output, summary);
+  const SweepCounts& c = summary.counts;
+  if (!cmd.quiet)
+    std::cerr << "phplan: sweep: " << c.total << " scenarios: " << c.solved << " solved, " << c.infeasible
+              << " infeasible, " << c.bad_input << " bad input, " << c.error << " errors, " << c.missing << " missing"
+              << (cmd.merge.empty() ? "; " + std::to_string(c.resumed) + " resumed" : "") << "\nphplan: wrote "
+              << output << "/summary.csv\n";
+  return c.error ? 3 : c.bad_input ? 2 : c.missing ? 1 : 0;
 }
 
 }  // namespace
@@ -181,6 +223,18 @@ int main(int argc, char** argv) {
   plan->add_option("--dt", plan_cmd.dt, "trajectory time step, seconds");
   plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures (accepted; figures come with render/)");
   plan->add_flag("--quiet", plan_cmd.quiet, "no progress on stderr");
+  plan->add_flag("--timing", plan_cmd.timing, "also write timing.json: the planning wall time (for sweep --merge)");
+
+  CLI::App* sweep = app.add_subcommand("sweep", "plan every *.json scenario of a folder; summary.csv");
+  SweepCommand sweep_cmd;
+  sweep->add_option("DIR", sweep_cmd.scenario_dir, "folder of scenario files (with --merge: the rows follow it)");
+  sweep->add_option("--output", sweep_cmd.output, "folder of the plans (OUT/<scenario stem>/) and summary.csv");
+  sweep->add_option("--merge", sweep_cmd.merge, "plan nothing: summarise the `phplan plan` outputs in MERGE_DIR/*/");
+  sweep->add_option("--jobs", sweep_cmd.jobs, "threads (default: the hardware's)")->check(CLI::PositiveNumber);
+  sweep->add_option("--mode", sweep_cmd.mode, "paper or optimal (as plan)")->check(CLI::IsMember({"paper", "optimal"}));
+  sweep->add_option("--speed", sweep_cmd.speed, "constant speed of every UAV (as plan)");
+  sweep->add_option("--dt", sweep_cmd.dt, "trajectory time step (as plan)");
+  sweep->add_flag("--quiet", sweep_cmd.quiet, "no progress on stderr");
 
   CLI::App* verify = app.add_subcommand("verify", "re-check every claim of a plan report against a scenario");
   std::string scenario_path, report_path;
@@ -197,6 +251,7 @@ int main(int argc, char** argv) {
   try {
     if (*plan) return run_plan(plan_cmd);
     if (*verify) return run_verify(scenario_path, report_path, json);
+    if (*sweep) return run_sweep_command(sweep_cmd);
     HermiteData data;
     const bool vector_form = !p0.empty() || !p5.empty() || !d0.empty() || !d5.empty();
     const bool pose_form = !from.empty() || !to.empty() || c0 != 0 || c5 != 0;

@@ -4,6 +4,14 @@
 
 namespace phplan {
 
+const char* to_string(PlanMode mode) { return mode == PlanMode::paper ? "paper" : "optimal"; }
+
+PlanMode parse_plan_mode(const std::string& name, const std::string& option) {
+  if (name == "paper") return PlanMode::paper;
+  if (name == "optimal") return PlanMode::optimal;
+  throw InputError(option, "expected \"paper\" or \"optimal\", got " + jsonio::string_literal(name));
+}
+
 void progress(const PlanOptions& options, const std::string& line) {
   if (options.progress) options.progress(line);
 }

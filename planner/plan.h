@@ -21,6 +21,9 @@
 namespace phplan {
 
 enum class PlanMode { paper, optimal };
+const char* to_string(PlanMode mode);  // "paper", "optimal": the report's `mode`
+// The mode named "paper" or "optimal"; anything else is an InputError naming `option`.
+PlanMode parse_plan_mode(const std::string& name, const std::string& option);
 
 struct PlanOptions {
   PlanMode mode = PlanMode::optimal;

@@ -12,18 +12,24 @@ PlanOutputs compose_outputs(const PlanReport& report, std::string_view scenario_
   if (!(std::isfinite(speed) && speed > 0)) throw InputError("--speed", "expected a finite number > 0");
   if (!(std::isfinite(dt) && dt > 0)) throw InputError("--dt", "expected a finite number > 0");
   PlanOutputs out;
-  out.files.emplace_back("report.json", to_ordered_json(report).dump(2) + "\n");
   out.files.emplace_back("scenario.json", std::string(scenario_text));
-  if (report.status != "solved") return out;  // no trajectory a controller could mistake for a plan
-  for (const UavReport& u : report.uavs) {
-    const double rows = u.curve.arc_length() / (speed * dt);
-    if (!(rows <= kMaxTrajectoryRows))
-      throw InputError("--dt", "UAV \"" + u.id + "\"'s trajectory would have " + std::to_string(rows) +
-                                   " rows (more than " + std::to_string(kMaxTrajectoryRows) +
-                                   "); choose a larger --dt or --speed");
-    out.files.emplace_back(u.id + ".csv", trajectory_csv(u.curve, speed, dt));
-  }
+  if (report.status == "solved")  // no trajectory a controller could mistake for a plan
+    for (const UavReport& u : report.uavs) {
+      const double rows = u.curve.arc_length() / (speed * dt);
+      if (!(rows <= kMaxTrajectoryRows))
+        throw InputError("--dt", "UAV \"" + u.id + "\"'s trajectory would have " + std::to_string(rows) +
+                                     " rows (more than " + std::to_string(kMaxTrajectoryRows) +
+                                     "); choose a larger --dt or --speed");
+      out.files.emplace_back(u.id + ".csv", trajectory_csv(u.curve, speed, dt));
+    }
+  // Last, so that a directory holding a report.json is complete (a sweep resumes on that).
+  out.files.emplace_back("report.json", to_ordered_json(report).dump(2) + "\n");
   return out;
+}
+
+void add_timing(PlanOutputs& outputs, double seconds) {
+  // Before report.json, which is written last.
+  outputs.files.insert(outputs.files.begin(), {kTimingFile, nlohmann::json{{"seconds", seconds}}.dump() + "\n"});
 }
 
 void write_outputs(const std::string& dir, const PlanOutputs& outputs) {

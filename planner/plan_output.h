@@ -14,7 +14,8 @@
 namespace phplan {
 
 struct PlanOutputs {
-  std::vector<std::pair<std::string, std::string>> files;  // file name, contents
+  // File name, contents; written in this order, report.json last.
+  std::vector<std::pair<std::string, std::string>> files;
 };
 
 // A trajectory longer than this many rows is refused (InputError naming --dt): it would be
@@ -22,6 +23,11 @@ struct PlanOutputs {
 inline constexpr long kMaxTrajectoryRows = 1'000'000;
 
 PlanOutputs compose_outputs(const PlanReport& report, std::string_view scenario_text, double speed, double dt);
+
+// timing.json, {"seconds": the planning wall time}: apart from report.json, which stays
+// byte-deterministic. Written by `phplan plan --timing` and by every sweep.
+inline constexpr const char* kTimingFile = "timing.json";
+void add_timing(PlanOutputs& outputs, double seconds);
 
 // Creates `dir` (and its parents) when missing and writes each file atomically. Throws
 // OutputError.

@@ -1,5 +1,7 @@
 #include "report.h"
 
+#include "measures.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -21,9 +23,6 @@ using ojson = nlohmann::ordered_json;
 
 // ---------------------------------------------------------------------------------------------
 // Writing
-
-// The exact rational length, rounded to nearest (GMP's get_d truncates).
-double exact_length(const PHQuintic<double>& curve) { return round_to_nearest(curve.convert<Rational>().arc_length()); }
 
 template <class J>
 J number(double x) {
@@ -118,7 +117,7 @@ J uav_json(const UavReport& u) {
   J bez = J::array();
   for (const auto& p : u.curve.control_points()) bez.push_back(point<J>(p));
   j["bezier"] = std::move(bez);
-  const double length = exact_length(u.curve);
+  const double length = exact_arc_length(u.curve);
   j["length"] = number<J>(length);
   if (u.end_error) j["end_error"] = number<J>(*u.end_error);
   if (u.dubins_length) {

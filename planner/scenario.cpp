@@ -538,6 +538,27 @@ void require_safe_ends(const Scenario& sc) {
 
 }  // namespace
 
+ZoneList parse_zones(const nlohmann::json& zs) {
+  array(zs, "zones");
+  ZoneList list;
+  std::unordered_set<std::string> zone_ids;
+  for (std::size_t j = 0; j < zs.size(); ++j) {
+    const std::string p = element("zones", j);
+    const json& z = object(zs[j], p);
+    only_keys(z, p, {"id", "polygon", "circle"});
+    const std::string id = id_of(z, p);
+    if (!zone_ids.insert(id).second) fail(member(p, "id"), "duplicate id " + string_literal(id));
+    const json* poly = optional(z, "polygon");
+    const json* circ = optional(z, "circle");
+    if (poly && circ) fail(p, "a zone has exactly one of \"polygon\" and \"circle\" (got both)");
+    if (!poly && !circ) fail(p, "a zone has exactly one of \"polygon\" and \"circle\" (got neither)");
+    if (poly) list.zones.emplace_back(parse_polygon(*poly, member(p, "polygon")));
+    else list.zones.emplace_back(parse_circle(*circ, member(p, "circle")));
+    list.ids.push_back(id);
+  }
+  return list;
+}
+
 Scenario parse_scenario(const nlohmann::json& doc) {
   const std::string root;
   object(doc, root);
@@ -582,22 +603,9 @@ Scenario parse_scenario(const nlohmann::json& doc) {
   }
 
   if (const json* zs = optional(doc, "zones")) {
-    array(*zs, "zones");
-    std::unordered_set<std::string> zone_ids;
-    for (std::size_t j = 0; j < zs->size(); ++j) {
-      const std::string p = element("zones", j);
-      const json& z = object((*zs)[j], p);
-      only_keys(z, p, {"id", "polygon", "circle"});
-      const std::string id = id_of(z, p);
-      if (!zone_ids.insert(id).second) fail(member(p, "id"), "duplicate id " + string_literal(id));
-      const json* poly = optional(z, "polygon");
-      const json* circ = optional(z, "circle");
-      if (poly && circ) fail(p, "a zone has exactly one of \"polygon\" and \"circle\" (got both)");
-      if (!poly && !circ) fail(p, "a zone has exactly one of \"polygon\" and \"circle\" (got neither)");
-      if (poly) sc.zones.emplace_back(parse_polygon(*poly, member(p, "polygon")));
-      else sc.zones.emplace_back(parse_circle(*circ, member(p, "circle")));
-      sc.zone_ids.push_back(id);
-    }
+    ZoneList zones = parse_zones(*zs);
+    sc.zones = std::move(zones.zones);
+    sc.zone_ids = std::move(zones.ids);
   }
 
   if (const json* s = optional(doc, "separation")) sc.separation = non_negative(*s, "separation");

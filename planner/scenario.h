@@ -55,6 +55,14 @@ struct Scenario {
   std::vector<std::string> warnings;  // accepted but questionable input (e.g. d_s <= rho)
 };
 
+// A scenario's `zones` array on its own (every rule of scenario.md; messages name
+// "zones[j]..."), e.g. for certifying clearance outside a plan. Throws InputError.
+struct ZoneList {
+  std::vector<Zone> zones;
+  std::vector<std::string> ids;  // ids[j] names zones[j]
+};
+ZoneList parse_zones(const nlohmann::json& zones);
+
 // Validates and converts a parsed scenario document: every rule of scenario.md, and a start or
 // goal that no path can leave or reach safely (inside a zone, or closer to one than the UAV's
 // safety margin; decided exactly) is bad input at uavs[i].start / .goal. Throws InputError.

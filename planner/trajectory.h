@@ -6,11 +6,25 @@
 #include "ph_quintic.h"
 
 #include <string>
+#include <vector>
 
 namespace phplan {
 
+// One time step: the columns of the CSV.
+struct TrajectoryRow {
+  double time, s, x, y, heading_deg, curvature;
+};
+
+// The rows at time k dt (s = speed k dt < L), then the arrival row at s = L, t = 1.
+// speed and dt must be finite and > 0 (else std::invalid_argument).
+std::vector<TrajectoryRow> trajectory_rows(const PHQuintic<double>& curve, double speed, double dt);
+
 // CSV with header `time,s,x,y,heading_deg,curvature`; heading in degrees counter-clockwise
-// from +x, curvature signed (positive turning left). speed and dt must be finite and > 0.
+// from +x, curvature signed (positive turning left): trajectory_rows in shortest round-trip form.
 std::string trajectory_csv(const PHQuintic<double>& curve, double speed, double dt);
+
+// v in the shortest decimal form that reads back to the same binary64 ("-0" is written "0"):
+// how phplan's CSV files write numbers.
+std::string shortest_decimal(double v);
 
 }  // namespace phplan

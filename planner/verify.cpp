@@ -86,4 +86,24 @@ Verification verify_report(const Scenario& scenario, const PlanReport& report) {
   return out;
 }
 
+nlohmann::ordered_json to_ordered_json(const Verification& v, const std::string& scenario_name) {
+  nlohmann::ordered_json out;
+  out["scenario"] = scenario_name;
+  out["ok"] = v.ok();
+  out["uavs"] = nlohmann::ordered_json::array();
+  for (const VerifiedUav& u : v.uavs) out["uavs"].push_back(to_ordered_json(u.uav));
+  out["equal_lengths"] = v.equal_lengths;
+  out["length_spread"] = v.length_spread;
+  out["separation"] = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < v.separations.size(); ++i) {
+    const auto& s = v.separations[i];
+    nlohmann::ordered_json j{{"lower", s.lower}, {"upper", s.upper}, {"required", s.required},
+                             {"pair", {v.pairs[i].first, v.pairs[i].second}}, {"certified", s.certified}};
+    if (s.witness_s) j["witness_s"] = *s.witness_s;
+    out["separation"].push_back(j);
+  }
+  out["failures"] = v.failures;
+  return out;
+}
+
 }  // namespace phplan

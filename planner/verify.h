@@ -34,4 +34,8 @@ inline constexpr double kLengthTolerance = 1e-9;  // relative to the longest pat
 // Throws InputError when a scenario UAV has no path in the report.
 Verification verify_report(const Scenario& scenario, const PlanReport& report);
 
+// What `phplan verify --json` prints (docs/formats.md): {scenario, ok, uavs, equal_lengths,
+// length_spread, separation, failures}.
+nlohmann::ordered_json to_ordered_json(const Verification& verification, const std::string& scenario_name);
+
 }  // namespace phplan

@@ -1,0 +1,89 @@
+"""phplan from Python: certified PH-quintic path planning for UAV fleets.
+
+    import phplan
+    report = phplan.plan("scenario.json")          # or a dict; mode="paper" for the seed paper's stages
+    assert phplan.verify("scenario.json", report)["ok"]
+    curve = phplan.curves(report)["UAV1"]          # the exact path: a PHQuintic
+    xy = curve.sample(200)                         # (200, 2) numpy array
+
+Scenarios and reports are given as dicts (the JSON documents of ../shared/spec), paths, or
+`Scenario` objects, and are read by the same readers as the `phplan` command line: bad input
+raises `InputError` with the CLI's message, naming the JSON path. Planning, verification and
+the certificates release the GIL. README.md ("Use phplan from Python") and docs/library.md.
+"""
+
+import json
+import os
+from collections.abc import Mapping
+
+from ._phplan import (
+    ClearanceCertificate,
+    CurvatureCertificate,
+    HermiteBranches,
+    InputError,
+    PHQuintic,
+    Scenario,
+    SeparationCertificate,
+    Zones,
+    __version__,
+    certify_curvature,
+    certify_separation,
+    hermite,
+    hermite_from_poses,
+)
+from . import _phplan
+
+__all__ = [
+    "ClearanceCertificate", "CurvatureCertificate", "HermiteBranches", "InputError", "PHQuintic",
+    "Scenario", "SeparationCertificate", "Zones", "certify_clearance", "certify_curvature",
+    "certify_separation", "curves", "default_scenario", "hermite", "hermite_from_poses", "plan",
+    "scenario", "verify",
+]
+
+
+def scenario(source):
+    """A validated Scenario from a dict, a path (str or os.PathLike) or a Scenario."""
+    if isinstance(source, Scenario):
+        return source
+    if isinstance(source, Mapping):
+        return Scenario.from_json(json.dumps(source), "(scenario dict)")
+    return Scenario.load(os.fspath(source))
+
+
+def default_scenario():
+    """The embedded sample scenario (what `phplan plan` plans with no scenario), as a dict."""
+    return json.loads(_phplan.default_scenario_json())
+
+
+def plan(scenario_source, mode="optimal"):
+    """Plans a scenario (dict, path or Scenario); returns the report (report.json) as a dict."""
+    return _phplan.plan_json(scenario(scenario_source), mode)
+
+
+def verify(scenario_source, report):
+    """Re-checks every claim of a report (dict or path) against a scenario, from the curves'
+    start and preimage alone; returns `phplan verify --json`'s object, whose "ok" is the verdict."""
+    if isinstance(report, Mapping):
+        text, source = json.dumps(report), "(report dict)"
+    else:
+        source = os.fspath(report)
+        text = _phplan.read_text_file(source)
+    return _phplan.verify_json(scenario(scenario_source), text, source)
+
+
+def certify_clearance(curve, zones, required, tolerance=1e-9):
+    """Proves or refutes min over t and zones of the signed distance >= required and encloses
+    that minimum. zones: a Scenario, a Zones, or a list of zone dicts as in a scenario."""
+    if isinstance(zones, Scenario):
+        zones = zones.zones
+    elif not isinstance(zones, Zones):
+        zones = Zones.from_json(json.dumps(list(zones)), "(zones list)")
+    return _phplan.certify_clearance(curve, zones, required, tolerance)
+
+
+def curves(report):
+    """The exact path of every UAV of a report (dict): {id: PHQuintic} from start + preimage."""
+    def point(xy):
+        return complex(xy[0], xy[1])
+    return {u["id"]: PHQuintic(point(u["start"]), *(point(u["preimage"][w]) for w in ("w0", "w1", "w2")))
+            for u in report["uavs"]}

@@ -1,0 +1,251 @@
+// phplan._phplan: the compiled half of the Python module `phplan` (phplan/__init__.py takes
+// dicts and paths and re-exports this). It binds the public C++ surface (docs/library.md) and
+// nothing else: scenarios and reports cross as JSON text, read by the same readers as the CLI,
+// so errors are the CLI's InputError messages. Planning, verification and the certificates run
+// with the GIL released, so Python threads can plan in parallel.
+#include <phplan/certificates.h>
+#include <phplan/hermite.h>
+#include <phplan/measures.h>
+#include <phplan/plan.h>
+#include <phplan/report.h>
+#include <phplan/scenario.h>
+#include <phplan/trajectory.h>
+#include <phplan/verify.h>
+#include <phplan/version.h>
+
+#include <pybind11/complex.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <sstream>
+
+namespace py = pybind11;
+using namespace phplan;
+
+namespace {
+
+using Curve = PHQuintic<double>;
+using PyComplex = std::complex<double>;
+
+// phplan.InputError (a ValueError): created once, lives as long as the process.
+PyObject* input_error_type = nullptr;
+
+Complex<double> from_py(PyComplex z) { return {z.real(), z.imag()}; }
+PyComplex to_py(const Complex<double>& z) { return {z.re, z.im}; }
+
+// JSON text as Python objects (dicts keep the writer's key order; "Infinity" stays a string).
+py::object json_loads(const std::string& text) { return py::module_::import("json").attr("loads")(text); }
+
+// (n, 2) array of points.
+py::array_t<double> points_array(const std::vector<Complex<double>>& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t(2)});
+  auto a = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    a(k, 0) = points[k].re;
+    a(k, 1) = points[k].im;
+  }
+  return out;
+}
+
+py::dict trajectory_columns(const Curve& curve, double speed, double dt) {
+  std::vector<TrajectoryRow> rows;
+  {
+    py::gil_scoped_release release;
+    rows = trajectory_rows(curve, speed, dt);
+  }
+  py::dict columns;
+  const auto column = [&](const char* name, double TrajectoryRow::*field) {
+    py::array_t<double> a(static_cast<py::ssize_t>(rows.size()));
+    auto v = a.mutable_unchecked<1>();
+    for (std::size_t k = 0; k < rows.size(); ++k) v(k) = rows[k].*field;
+    columns[name] = a;
+  };
+  column("time", &TrajectoryRow::time);
+  column("s", &TrajectoryRow::s);
+  column("x", &TrajectoryRow::x);
+  column("y", &TrajectoryRow::y);
+  column("heading_deg", &TrajectoryRow::heading_deg);
+  column("curvature", &TrajectoryRow::curvature);
+  return columns;
+}
+
+std::string curve_repr(const Curve& c) {
+  std::ostringstream s;
+  s.precision(17);
+  const auto z = [&](const Complex<double>& v) { s << "(" << v.re << (std::signbit(v.im) ? "" : "+") << v.im << "j)"; };
+  s << "PHQuintic(start=";
+  z(c.start());
+  for (int k = 0; k < 3; ++k) {
+    s << ", w" << k << "=";
+    z(c.preimage()[k]);
+  }
+  s << ")";
+  return s.str();
+}
+
+// The fields every certificate has; the caller adds its own.
+template <class Certificate>
+py::class_<Certificate> bind_certificate(py::module_& m, const char* name) {
+  return py::class_<Certificate>(m, name)
+      .def_readonly("certified", &Certificate::certified)
+      .def_readonly("lower", &Certificate::lower)
+      .def_readonly("upper", &Certificate::upper)
+      .def_readonly("nodes", &Certificate::nodes)
+      .def("__repr__", [name](const Certificate& c) {
+        std::ostringstream s;
+        s.precision(17);
+        s << name << "(certified=" << (c.certified ? "True" : "False") << ", lower=" << c.lower
+          << ", upper=" << c.upper << ")";
+        return s.str();
+      });
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_phplan, m) {
+  m.doc() = "phplan's compiled core; use the package `phplan`.";
+  m.attr("__version__") = PHPLAN_VERSION;
+
+  input_error_type = PyErr_NewExceptionWithDoc(
+      "phplan.InputError",
+      "Bad input (scenario, report, zones or an option): the message names the JSON path, as the CLI's.\n"
+      "Attributes: json_path, detail, file (empty when not known).",
+      PyExc_ValueError, nullptr);
+  m.attr("InputError") = py::handle(input_error_type);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      py::object error = py::reinterpret_borrow<py::object>(input_error_type)(e.with_file());
+      error.attr("json_path") = e.json_path();
+      error.attr("detail") = e.detail();
+      error.attr("file") = e.file();
+      PyErr_SetObject(input_error_type, error.ptr());
+    }
+  });
+
+  py::class_<ZoneList>(m, "Zones", "Restricted zones, validated as a scenario's `zones` array.")
+      .def_static("from_json", [](const std::string& text, const std::string& source) {
+        return load_json_text(text, source, parse_zones);
+      }, py::arg("text"), py::arg("source") = "(zones)")
+      .def_readonly("ids", &ZoneList::ids)
+      .def("__len__", [](const ZoneList& z) { return z.zones.size(); });
+
+  py::class_<Scenario>(m, "Scenario", "A validated scenario (../shared/spec/scenario.md).")
+      .def_static("load", &load_scenario, py::arg("path"), "Reads and validates a scenario file.")
+      .def_static("from_json", [](const std::string& text, const std::string& source) {
+        return load_json_text(text, source, parse_scenario);
+      }, py::arg("text"), py::arg("source") = "(scenario)")
+      .def_readonly("name", &Scenario::name)
+      .def_readonly("separation", &Scenario::separation)
+      .def_readonly("warnings", &Scenario::warnings)
+      .def_readonly("zone_ids", &Scenario::zone_ids)
+      .def_property_readonly("uav_ids", [](const Scenario& s) {
+        std::vector<std::string> ids;
+        for (const UavSpec& u : s.uavs) ids.push_back(u.id);
+        return ids;
+      })
+      .def_property_readonly("zones", [](const Scenario& s) { return ZoneList{s.zones, s.zone_ids}; });
+
+  m.def("read_text_file", &read_text_file, py::arg("path"), "A file's text; InputError naming it when unreadable.");
+  m.def("default_scenario_json", [] { return std::string(default_scenario_json()); },
+        "The embedded sample scenario (`phplan plan` with no scenario), as JSON text.");
+
+  m.def("plan_json", [](const Scenario& scenario, const std::string& mode) {
+    const PlanMode plan_mode = parse_plan_mode(mode, "mode");
+    std::string text;
+    {
+      py::gil_scoped_release release;
+      text = to_ordered_json(plan_scenario(scenario, {plan_mode, {}})).dump();
+    }
+    return json_loads(text);
+  }, py::arg("scenario"), py::arg("mode") = "optimal", "Plans a scenario; the report as a dict.");
+
+  m.def("verify_json", [](const Scenario& scenario, const std::string& report_text, const std::string& source) {
+    std::string text;
+    {
+      py::gil_scoped_release release;
+      const PlanReport report = load_json_text(report_text, source, parse_report);
+      text = to_ordered_json(verify_report(scenario, report), scenario.name).dump();
+    }
+    return json_loads(text);
+  }, py::arg("scenario"), py::arg("report_text"), py::arg("source") = "(report)",
+        "Re-checks a report (JSON text) against a scenario; `phplan verify --json`'s object as a dict.");
+
+  py::class_<Curve>(m, "PHQuintic",
+                    "A planar PH quintic, exactly its start point and preimage w0, w1, w2 (r' = w^2).")
+      .def(py::init([](PyComplex start, PyComplex w0, PyComplex w1, PyComplex w2) {
+        return Curve(from_py(start), from_py(w0), from_py(w1), from_py(w2));
+      }), py::arg("start"), py::arg("w0"), py::arg("w1"), py::arg("w2"))
+      .def_property_readonly("start", [](const Curve& c) { return to_py(c.start()); })
+      .def_property_readonly("preimage", [](const Curve& c) {
+        return py::make_tuple(to_py(c.preimage()[0]), to_py(c.preimage()[1]), to_py(c.preimage()[2]));
+      })
+      .def_property_readonly("control_points", [](const Curve& c) {
+        const auto p = c.control_points();
+        return points_array({p.begin(), p.end()});
+      }, "The Bezier control points p0..p5 as a (6, 2) array.")
+      .def_property_readonly("length", &exact_arc_length, "The exact arc length, rounded to nearest.")
+      .def("point", py::vectorize([](const Curve* c, double t) { return to_py(c->point(t)); }),
+           py::arg("t"), "r(t) as a complex number (an array of them for an array of t).")
+      .def("curvature", py::vectorize([](const Curve* c, double t) { return c->curvature(t); }), py::arg("t"),
+           "Signed curvature at t (positive turning left).")
+      .def("speed", py::vectorize([](const Curve* c, double t) { return c->speed(t); }), py::arg("t"),
+           "Parametric speed sigma(t) = |w(t)|^2.")
+      .def("sample", [](const Curve& c, int n) {
+        if (n < 2) throw py::value_error("sample: n must be at least 2");
+        std::vector<Complex<double>> points;
+        for (int k = 0; k < n; ++k) points.push_back(c.point(k == n - 1 ? 1.0 : double(k) / (n - 1)));
+        return points_array(points);
+      }, py::arg("n"), "r(t) at n equally spaced t in [0, 1] (both ends included): an (n, 2) array.")
+      .def("trajectory", &trajectory_columns, py::arg("speed") = 1.0, py::arg("dt") = 0.1,
+           "The trajectory CSV's columns (time, s, x, y, heading_deg, curvature) as arrays.")
+      .def("__repr__", &curve_repr);
+
+  py::class_<HermiteBranches>(m, "HermiteBranches", "The four PH quintics for Hermite data.")
+      .def_property_readonly("curves", [](const HermiteBranches& b) {
+        return std::vector<Curve>(b.curves.begin(), b.curves.end());
+      })
+      .def_readonly("bending_energy", &HermiteBranches::bending_energy)
+      .def_readonly("chosen", &HermiteBranches::chosen, "The branch of least bending energy.");
+  m.def("hermite", [](PyComplex p0, PyComplex p5, PyComplex d0, PyComplex d5) {
+    return hermite_branches({from_py(p0), from_py(p5), from_py(d0), from_py(d5)});
+  }, py::arg("p0"), py::arg("p5"), py::arg("d0"), py::arg("d5"),
+        "The four PH quintics from p0 to p5 with r'(0) = d0, r'(1) = d5.");
+  m.def("hermite_from_poses", [](std::array<double, 3> from, std::array<double, 3> to, double c0, double c5) {
+    const double deg = std::numbers::pi / 180;
+    return hermite_branches(pose_hermite({from[0], from[1], from[2] * deg}, {to[0], to[1], to[2] * deg}, c0, c5));
+  }, py::arg("start"), py::arg("goal"), py::arg("c0"), py::arg("c5"),
+        "The four PH quintics between poses (x, y, heading_deg) with end speeds c0 = |r'(0)|, c5 = |r'(1)|.");
+
+  bind_certificate<CurvatureCertificate>(m, "CurvatureCertificate")
+      .def_readonly("limit", &CurvatureCertificate::limit)
+      .def_readonly("witness_t", &CurvatureCertificate::witness_t)
+      .def_readonly("witness_t_exact", &CurvatureCertificate::witness_exact)
+      .def_readonly("cusp", &CurvatureCertificate::cusp)
+      .def_readonly("exact_fallback", &CurvatureCertificate::exact_fallback);
+  bind_certificate<ClearanceCertificate>(m, "ClearanceCertificate")
+      .def_readonly("required", &ClearanceCertificate::required)
+      .def_readonly("nearest_zone", &ClearanceCertificate::nearest_zone, "index into the zones; -1: none")
+      .def_readonly("witness_t", &ClearanceCertificate::witness_t)
+      .def_readonly("witness_t_exact", &ClearanceCertificate::witness_exact)
+      .def_readonly("exact_fallback", &ClearanceCertificate::exact_fallback);
+  bind_certificate<SeparationCertificate>(m, "SeparationCertificate")
+      .def_readonly("required", &SeparationCertificate::required)
+      .def_readonly("witness_s", &SeparationCertificate::witness_s, "arc length of the proven violation");
+
+  const auto released = py::call_guard<py::gil_scoped_release>();
+  m.def("certify_curvature", &certify_curvature, py::arg("curve"), py::arg("kappa_max"), py::arg("tolerance") = 1e-9,
+        released, "Proves max |kappa| <= kappa_max or refutes it; encloses max |kappa|.");
+  m.def("certify_clearance", [](const Curve& curve, const ZoneList& zones, double required, double tolerance) {
+    return certify_clearance(curve, zones.zones, required, tolerance);
+  }, py::arg("curve"), py::arg("zones"), py::arg("required"), py::arg("tolerance") = 1e-9, released,
+        "Proves min signed distance to the zones >= required or refutes it; encloses the minimum.");
+  m.def("certify_separation", &certify_separation, py::arg("a"), py::arg("b"), py::arg("required"),
+        py::arg("tolerance") = 1e-9, released,
+        "Two UAVs leaving together at one speed: proves their distance stays >= required or refutes it.");
+}
