@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <mutex>
 #include <numbers>
 #include <sstream>
 
@@ -156,7 +157,7 @@ struct SweepCommand {
   std::string mode = "optimal";
   double speed = 1, dt = 0.1;
   unsigned jobs = 0;
-  bool quiet = false;
+  bool quiet = false, figures = false;
 };
 
 // Exit codes: 0 every scenario planned (solved or infeasible: both are results), 1 a merge found
@@ -178,6 +179,13 @@ int run_sweep_command(const SweepCommand& cmd) {
     options.speed = cmd.speed;
     options.dt = cmd.dt;
     options.jobs = cmd.jobs;
+    if (cmd.figures)
+      options.more_outputs = [](const Scenario& scenario, const PlanReport& report, PlanOutputs& outputs) {
+        // One render at a time: llvmpipe already draws one on every core.
+        static std::mutex rendering;
+        std::lock_guard lock(rendering);
+        for (auto& [name, png] : figures::compose_figures(scenario, report)) add_output(outputs, name, std::move(png));
+      };
     const bool tty = isatty(STDERR_FILENO);
     if (!cmd.quiet)
       options.progress = [tty](const SweepCounts& counts, const SweepRow& row) {
@@ -242,6 +250,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--speed", sweep_cmd.speed, "constant speed of every UAV (as plan)");
   sweep->add_option("--dt", sweep_cmd.dt, "trajectory time step (as plan)");
   sweep->add_flag("--quiet", sweep_cmd.quiet, "no progress on stderr");
+  sweep->add_flag("--figures", sweep_cmd.figures, "also draw each plan's plan.png and profiles.png");
 
   CLI::App* verify = app.add_subcommand("verify", "re-check every claim of a plan report against a scenario");
   std::string scenario_path, report_path;

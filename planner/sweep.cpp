@@ -99,6 +99,7 @@ SweepRow plan_one(const fs::path& file, const fs::path& dir, const SweepOptions&
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     PlanOutputs outputs = compose_outputs(report, text, options.speed, options.dt);
     add_timing(outputs, seconds);
+    if (options.more_outputs) options.more_outputs(scenario, report, outputs);
     // A report left from an earlier plan must not make a half-written directory look done.
     std::error_code ec;
     fs::remove(dir / kReportFile, ec);

@@ -13,6 +13,7 @@
 #pragma once
 
 #include "plan.h"
+#include "plan_output.h"
 
 #include <filesystem>
 #include <functional>
@@ -56,6 +57,9 @@ struct SweepOptions {
   unsigned jobs = 0;           // threads; 0: the hardware's
   // Called after each scenario, one call at a time, with the counts so far and its row.
   std::function<void(const SweepCounts&, const SweepRow&)> progress;
+  // Adds files to a plan's outputs before they are written (the CLI's --figures: plan.png,
+  // profiles.png). Called from the worker threads, concurrently.
+  std::function<void(const Scenario&, const PlanReport&, PlanOutputs&)> more_outputs;
 };
 
 // The *.json files directly in dir, sorted by name. InputError when dir is not a readable

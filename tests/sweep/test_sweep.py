@@ -114,6 +114,17 @@ def test_edited_scenario_is_planned_again(folder, sweep, tmp_path):
     assert (out / "gentle" / "scenario.json").read_bytes() == (edited / "gentle.json").read_bytes()
 
 
+def test_figures_only_when_asked(folder, sweep, tmp_path):
+    assert not list(sweep[0].glob("*/*.png"))
+    run = phplan("sweep", folder, "--output", tmp_path, "--jobs", 2, "--figures")
+    assert run.returncode == 2
+    for row in summary(tmp_path):
+        if row["status"] in ("solved", "infeasible"):
+            for name in ("plan.png", "profiles.png"):
+                assert (tmp_path / row["scenario"] / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert results(summary(tmp_path)) == results(summary(sweep[0]))
+
+
 def test_two_jobs_give_the_same_summary(folder, sweep, tmp_path):
     run = phplan("sweep", folder, "--output", tmp_path, "--jobs", 2)
     assert run.returncode == 2
