@@ -38,7 +38,7 @@ void BM_Plan(benchmark::State& state) {
   const ZoneIndex index(s.zones);
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < report.uavs.size(); ++i)
-    benchmark::DoNotOptimize(certify_clearance_indexed(report.uavs[i].curve, index, s.uavs[i].safety_margin));
+    benchmark::DoNotOptimize(certify_clearance_indexed(report.uavs[i].segments.front(), index, s.uavs[i].safety_margin));
   t.clearance_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / n;
   state.counters["solved"] = t.solved;
   state.counters["over_planted"] = report.common_length ? *report.common_length / planted.planted_length : 0;

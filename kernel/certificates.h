@@ -26,6 +26,9 @@ struct CurvatureCertificate {
   bool cusp = false;             // w vanishes on [0, 1]: no curvature bound holds
   long nodes = 0;                // subdivision nodes visited (all phases)
   bool exact_fallback = false;   // exact rational arithmetic was needed to decide
+  // A chain's combined certificate (ph_chain.h): the segment witness_t is on (or, when the
+  // bound holds, the segment attaining `upper`). Empty for a single curve.
+  std::optional<int> segment;
 };
 
 // Decides max |kappa| <= kappa_max and encloses max |kappa| to a width of at most
@@ -54,6 +57,7 @@ struct ClearanceCertificate {
   std::optional<std::string> witness_exact;  // as for CurvatureCertificate
   long nodes = 0;
   bool exact_fallback = false;
+  std::optional<int> segment;    // as for CurvatureCertificate
 };
 
 // Decides min_{t, zone} sd(r(t), zone) >= required (required >= 0, else std::invalid_argument)
@@ -76,6 +80,11 @@ struct SeparationCertificate {
 // r_a(t_a(s)) and r_b(t_b(s)). The enclosure meets `tolerance` unless a node budget runs out
 // (nearly uniform, sharply curved relative motion); it is valid either way.
 SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b,
+                                         double required, double tolerance = 1e-9);
+// The same for paths that are chains of PH quintics (ph_chain.h), flown in order: s runs along
+// the whole chain. Pieces of s that contain a joint of either path are bounded by boxes only
+// (the stored joints are G1 only to rounding, so the second-order bound does not apply there).
+SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, std::span<const PHQuintic<double>> b,
                                          double required, double tolerance = 1e-9);
 
 // The seed paper's safety test: do the offset curves r +- d N meet the boundary of a zone?

@@ -115,9 +115,6 @@ std::optional<DubinsPath> scaled(const std::optional<Segments>& segments, Dubins
   return DubinsPath{word, {(*segments)[0] * rho, (*segments)[1] * rho, (*segments)[2] * rho}, rho};
 }
 
-constexpr std::array kWords = {DubinsWord::LSL, DubinsWord::LSR, DubinsWord::RSL,
-                               DubinsWord::RSR, DubinsWord::RLR, DubinsWord::LRL};
-
 // The pose after one piece of length `length`: 'S' straight, 'L' / 'R' an arc of radius rho.
 Pose advance(const Pose& pose, char piece, double length, double rho) {
   if (piece == 'S') return {pose.x + length * std::cos(pose.heading), pose.y + length * std::sin(pose.heading), pose.heading};
@@ -151,7 +148,7 @@ std::optional<DubinsPath> dubins_path(const Pose& from, const Pose& to, double r
 DubinsPath dubins_shortest_path(const Pose& from, const Pose& to, double rho) {
   const Normalised n = normalise(from, to, rho);
   std::optional<DubinsPath> best;
-  for (DubinsWord word : kWords) {
+  for (DubinsWord word : kDubinsWords) {
     const auto path = scaled(normalised_word(n, word), word, rho);
     if (path && (!best || path->length() < best->length())) best = path;
   }

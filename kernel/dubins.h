@@ -15,6 +15,8 @@ namespace phplan {
 // The k-th letter names the k-th piece: L (left arc), S (straight), R (right arc).
 enum class DubinsWord { LSL, LSR, RSL, RSR, RLR, LRL };
 const char* to_string(DubinsWord word);  // "LSL", ...
+inline constexpr std::array kDubinsWords = {DubinsWord::LSL, DubinsWord::LSR, DubinsWord::RSL,
+                                            DubinsWord::RSR, DubinsWord::RLR, DubinsWord::LRL};
 
 struct DubinsPath {
   DubinsWord word = DubinsWord::LSL;

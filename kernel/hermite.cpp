@@ -2,6 +2,7 @@
 
 #include "measures.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
@@ -71,6 +72,57 @@ HermiteBranches hermite_branches(const HermiteData& data) {
 PHQuintic<double> hermite_least_energy(const HermiteData& data) {
   const HermiteBranches b = hermite_branches(data);
   return b.curves[b.chosen];
+}
+
+std::optional<G2HermiteSegment> g2_hermite(const Pose& from, double kappa0, const Pose& to, double kappa5, double c0,
+                                           double c5, int branch) {
+  const double distance = std::max(std::hypot(to.x - from.x, to.y - from.y), 1e-300);
+  // Residuals made dimensionless by the distance; nullopt where the data have no interpolant.
+  const auto residual = [&](double u, double v) -> std::optional<std::array<double, 2>> {
+    try {
+      const PHQuintic<double> c = hermite_branch(pose_hermite(from, to, std::exp(u), std::exp(v)), branch);
+      const std::array<double, 2> r{(c.curvature(0.0) - kappa0) * distance, (c.curvature(1.0) - kappa5) * distance};
+      if (!std::isfinite(r[0]) || !std::isfinite(r[1])) return std::nullopt;
+      return r;
+    } catch (const std::invalid_argument&) {
+      return std::nullopt;
+    }
+  };
+  const auto size = [](const std::array<double, 2>& r) { return std::hypot(r[0], r[1]); };
+  constexpr double kConverged = 1e-13, kStep = 1e-7;
+  // Speeds this many times the distance: Newton is running off to the straight-line limit
+  // (curvature -> 0 as the speeds grow), not to a solution.
+  const double kDiverged = std::log(1e4 * distance);
+  double u = std::log(c0), v = std::log(c5);
+  auto r = residual(u, v);
+  for (int it = 0; r && it < 60; ++it) {
+    if (std::max(std::abs((*r)[0]), std::abs((*r)[1])) <= kConverged) {
+      const double e0 = std::exp(u), e5 = std::exp(v);
+      return G2HermiteSegment{hermite_branch(pose_hermite(from, to, e0, e5), branch), e0, e5, branch};
+    }
+    const auto ru0 = residual(u - kStep, v), ru1 = residual(u + kStep, v);
+    const auto rv0 = residual(u, v - kStep), rv1 = residual(u, v + kStep);
+    if (!ru0 || !ru1 || !rv0 || !rv1) return std::nullopt;
+    const double a = ((*ru1)[0] - (*ru0)[0]) / (2 * kStep), b = ((*rv1)[0] - (*rv0)[0]) / (2 * kStep);
+    const double c = ((*ru1)[1] - (*ru0)[1]) / (2 * kStep), d = ((*rv1)[1] - (*rv0)[1]) / (2 * kStep);
+    const double det = a * d - b * c;
+    if (!(std::abs(det) > 0) || !std::isfinite(det)) return std::nullopt;
+    const double du = -(d * (*r)[0] - b * (*r)[1]) / det, dv = -(-c * (*r)[0] + a * (*r)[1]) / det;
+    // Backtracking: halve the step until the residual decreases (steps capped at a factor e).
+    double scale = std::min(1.0, 1.0 / std::max(std::abs(du), std::abs(dv)));
+    std::optional<std::array<double, 2>> next;
+    for (int k = 0; k < 30; ++k, scale /= 2) {
+      next = residual(u + scale * du, v + scale * dv);
+      if (next && size(*next) < size(*r)) break;
+      next.reset();
+    }
+    if (!next) return std::nullopt;
+    u += scale * du;
+    v += scale * dv;
+    if (u > kDiverged || v > kDiverged) return std::nullopt;
+    r = next;
+  }
+  return std::nullopt;
 }
 
 double end_point_error(const PHQuintic<double>& curve, const Complex<double>& target) {

@@ -6,6 +6,7 @@
 #include "ph_quintic.h"
 
 #include <array>
+#include <optional>
 
 namespace phplan {
 
@@ -40,6 +41,21 @@ PHQuintic<double> hermite_least_energy(const HermiteData& data);
 // Energies closer than this (relative) count as tied: mirror branches of centrally symmetric
 // data tie exactly in exact arithmetic and differ only by rounding in double.
 inline constexpr double kEnergyTieTolerance = 1e-9;
+
+// Second-order (G2) Hermite data in pose form: end poses and signed end curvatures. A PH quintic
+// has eight degrees of freedom, so the poses and curvatures determine it up to the finitely
+// many solutions of two equations in (c0, c5) on each branch: kappa(0) = kappa0, kappa(1) = kappa5.
+struct G2HermiteSegment {
+  PHQuintic<double> curve;
+  double c0 = 0, c5 = 0;
+  int branch = 0;
+};
+// Newton's method in (log c0, log c5) on branch `branch` from the guess, with a finite-difference
+// Jacobian and a backtracking line search, to |kappa - target| <= 1e-13 / distance at both ends
+// (distance: between the poses). nullopt when it does not converge (no solution near the guess
+// on that branch) or the data have no interpolant.
+std::optional<G2HermiteSegment> g2_hermite(const Pose& from, double kappa0, const Pose& to, double kappa5, double c0,
+                                           double c5, int branch);
 
 // |p5(curve) - target| computed exactly from the curve's exact (dyadic) defining data.
 double end_point_error(const PHQuintic<double>& curve, const Complex<double>& target);

@@ -10,7 +10,10 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
+#include <span>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
@@ -33,14 +36,14 @@ ArcLengthInverse nearest_mode(const PHQuintic<double>& c) {
   return ArcLengthInverse(c);
 }
 
-struct Path {
+struct Segment {
   std::array<Bernstein<Interval>, 2> xy;  // exact control points, enclosed
   Bernstein<Interval> length;             // s(t)
   PHQuintic<Interval> interval_curve;
   ArcLengthInverse inverse;
   mutable std::unordered_map<double, double> below_, above_;
 
-  explicit Path(const PHQuintic<double>& c) : interval_curve(c.convert<Interval>()), inverse(nearest_mode(c)) {
+  explicit Segment(const PHQuintic<double>& c) : interval_curve(c.convert<Interval>()), inverse(nearest_mode(c)) {
     const auto exact = c.convert<Rational>();
     const auto xyq = exact.coordinates();
     xy = {xyq[0].convert<Interval>(), xyq[1].convert<Interval>()};
@@ -80,20 +83,66 @@ struct Path {
     }
     return b;
   }
-  // Enclosures of the position and the unit tangent at time s.
-  std::pair<Complex<Interval>, Complex<Interval>> state_at(double s) const {
-    const Interval t(parameter_bound(s, true), parameter_bound(s, false));
+  // Enclosures of the position and the unit tangent for local arc lengths [s0, s1].
+  std::pair<Complex<Interval>, Complex<Interval>> state_over(double s0, double s1) const {
+    const Interval t(parameter_bound(s0, true), parameter_bound(s1, false));
     return {interval_curve.point(t), interval_curve.unit_tangent(t)};
   }
-  // Box enclosing the positions over times [s0, s1].
+  // Box enclosing the positions over local arc lengths [s0, s1].
   std::array<double, 4> box_over(double s0, double s1) const {
     return box(parameter_bound(s0, true), parameter_bound(s1, false));
   }
-  // An upper bound of |kappa| over times [s0, s1] (interval evaluation on the t-range; it is
-  // local, unlike the curve's maximum).
+  // An upper bound of |kappa| over local arc lengths [s0, s1] (interval evaluation on the
+  // t-range; it is local, unlike the curve's maximum).
   double curvature_bound_over(double s0, double s1) const {
     const Interval t(parameter_bound(s0, true), parameter_bound(s1, false));
     return CGAL::abs(interval_curve.curvature(t)).sup();
+  }
+};
+
+// A path flown segment after segment: segment k covers the times [S_k, S_k+1], S_k enclosing
+// the exact sum of the lengths before it.
+struct Chain {
+  std::vector<Segment> segments;
+  std::vector<Interval> offsets;
+
+  explicit Chain(std::span<const PHQuintic<double>> curves) {
+    Rational sum(0);
+    offsets.push_back(Interval(0));
+    segments.reserve(curves.size());
+    for (const auto& c : curves) {
+      segments.emplace_back(c);
+      sum += c.convert<Rational>().arc_length();
+      offsets.push_back(to_interval(sum));
+    }
+  }
+  Interval length() const { return offsets.back(); }
+  // The segments whose times may meet [s0, s1]: [first, last].
+  std::pair<std::size_t, std::size_t> segments_over(double s0, double s1) const {
+    std::size_t first = 0, last = segments.size() - 1;
+    while (first < last && offsets[first + 1].sup() < s0) ++first;
+    while (last > first && offsets[last].inf() > s1) --last;
+    return {first, last};
+  }
+  // Segment k's local arc lengths for the times [s0, s1], widened by the offset's enclosure.
+  std::pair<double, double> local(std::size_t k, double s0, double s1) const {
+    return {(Interval(s0) - offsets[k]).inf(), (Interval(s1) - offsets[k]).sup()};
+  }
+  std::array<double, 4> box_over(double s0, double s1) const {
+    std::array<double, 4> b{kInf, kInf, -kInf, -kInf};
+    const auto [first, last] = segments_over(s0, s1);
+    for (std::size_t k = first; k <= last; ++k) {
+      const auto [l0, l1] = local(k, s0, s1);
+      const auto bk = segments[k].box_over(l0, l1);
+      b = {std::min(b[0], bk[0]), std::min(b[1], bk[1]), std::max(b[2], bk[2]), std::max(b[3], bk[3])};
+    }
+    return b;
+  }
+  std::array<double, 4> box() const { return box_over(0, length().sup()); }
+  // The one segment the times [s0, s1] lie on, if they certainly lie on one.
+  std::optional<std::size_t> segment_of(double s0, double s1) const {
+    const auto [first, last] = segments_over(s0, s1);
+    return first == last ? std::optional(first) : std::nullopt;
   }
 };
 
@@ -124,41 +173,60 @@ struct Node {
 
 SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b, double required,
                                          double tolerance) {
+  return certify_separation(std::span(&a, 1), std::span(&b, 1), required, tolerance);
+}
+
+SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, std::span<const PHQuintic<double>> b,
+                                         double required, double tolerance) {
+  if (a.empty() || b.empty()) throw std::invalid_argument("certify_separation: a path needs at least one segment");
   SeparationCertificate cert;
   cert.required = required;
   CGAL::Protect_FPU_rounding<true> upward;
-  const Path pa(a), pb(b);
+  const Chain pa(a), pb(b);
   // Positions are binary64 values of magnitude up to the paths' extent: an enclosure cannot be
   // narrower than a few of their ulps (at 1e12 one ulp is 1.2e-4).
-  const auto ba = pa.box(0, 1), bb = pb.box(0, 1);
+  const auto ba = pa.box(), bb = pb.box();
   double magnitude = 0;
   for (double v : {ba[0], ba[1], ba[2], ba[3], bb[0], bb[1], bb[2], bb[3]}) magnitude = std::max(magnitude, std::abs(v));
   tolerance = std::max(tolerance, kUlpsOfMagnitude * std::numeric_limits<double>::epsilon() * magnitude);
   // The common flight time: up to the shorter length (rounded up; t is clamped to [0, 1], so a
   // rounding excess adds only the end point, which is a real position).
-  const double horizon = std::min(pa.length[5].sup(), pb.length[5].sup());
+  const double horizon = std::min(pa.length().sup(), pb.length().sup());
 
   double ub = kInf, ub_s = 0;
   const auto evaluate = [&](double s) {
     const double d = box_max_distance(pa.box_over(s, s), pb.box_over(s, s));
     if (d < ub) { ub = d; ub_s = s; }
   };
-  // Both fly at unit speed, so D(s) = r_a - r_b has |D''| <= |kappa_a| + |kappa_b| <= bound and
-  // D(s_m + u) lies within bound u^2 / 2 of the segment D(s_m) + u D'(s_m), |u| <= h / 2: a
-  // second-order lower bound, with the boxes' first-order one as a fallback.
-  double kappa_bound;
+  // Both fly at unit speed, so within one segment of each path D(s) = r_a - r_b has
+  // |D''| <= |kappa_a| + |kappa_b| <= bound and D(s_m + u) lies within bound u^2 / 2 of the
+  // segment D(s_m) + u D'(s_m), |u| <= h / 2: a second-order lower bound, with the boxes'
+  // first-order one as a fallback (and the only one across a joint).
+  double kappa_bound = 0;
   {
     CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-    kappa_bound = certify_curvature(a, 0, 1e-3).upper + certify_curvature(b, 0, 1e-3).upper;
+    for (const auto& path : {a, b}) {
+      double path_bound = 0;
+      for (const auto& c : path) path_bound = std::max(path_bound, certify_curvature(c, 0, 1e-3).upper);
+      kappa_bound += path_bound;
+    }
   }
   const auto lower_of = [&](double s0, double s1) {
     const double boxes = box_distance(pa.box_over(s0, s1), pb.box_over(s0, s1));
+    const auto ka = pa.segment_of(s0, s1), kb = pb.segment_of(s0, s1);
+    if (!ka || !kb) return std::max(0.0, boxes);
+    const Segment& sa = pa.segments[*ka];
+    const Segment& sb = pb.segments[*kb];
+    const auto [a0, a1] = pa.local(*ka, s0, s1);
+    const auto [b0, b1] = pb.local(*kb, s0, s1);
     const double sm = 0.5 * (s0 + s1);
+    const auto [am0, am1] = pa.local(*ka, sm, sm);
+    const auto [bm0, bm1] = pb.local(*kb, sm, sm);
     const Interval half = (Interval(s1) - Interval(s0)) / 2;
-    const auto [xa, ta] = pa.state_at(sm);
-    const auto [xb, tb] = pb.state_at(sm);
+    const auto [xa, ta] = sa.state_over(am0, am1);
+    const auto [xb, tb] = sb.state_over(bm0, bm1);
     const Complex<Interval> d = xa - xb, dd = ta - tb;
-    const double local = pa.curvature_bound_over(s0, s1) + pb.curvature_bound_over(s0, s1);
+    const double local = sa.curvature_bound_over(a0, a1) + sb.curvature_bound_over(b0, b1);
     const Interval slack = half * half / 2 * Interval(std::isfinite(local) ? std::min(local, kappa_bound) : kappa_bound);
     const double taylor = (Interval(origin_segment_lower(d - half * dd, d + half * dd)) - slack).inf();
     return std::max({0.0, boxes, taylor});

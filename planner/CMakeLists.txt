@@ -18,6 +18,8 @@ add_library(phplan_planner STATIC
   optimal_planner.cpp
   paper_pipeline.cpp
   plan.cpp
+  chain_path.cpp
+  via_route.cpp
   trajectory.cpp
   plan_output.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)

@@ -1,6 +1,7 @@
 #include "common_length.h"
 
 #include "measures.h"
+#include "ph_chain.h"
 #include "path_search.h"
 #include "plan_stages.h"
 #include "zone_index.h"
@@ -26,11 +27,13 @@ constexpr int kRefinements = 4;
 
 // Positions at equal arc-length steps: only to choose among alternatives (the choice is then
 // certified).
-std::vector<Complex<double>> sampled_positions(const PHQuintic<double>& curve) {
-  const ArcLengthInverse inverse(curve);
+std::vector<Complex<double>> sampled_positions(std::span<const PHQuintic<double>> path) {
+  const ChainArcLength along(path);
   std::vector<Complex<double>> out;
-  for (int k = 0; k <= kSeparationSamples; ++k)
-    out.push_back(curve.point(inverse(std::min(inverse.length(), inverse.length() * k / kSeparationSamples))));
+  for (int k = 0; k <= kSeparationSamples; ++k) {
+    const auto at = along.locate(std::min(along.length(), along.length() * k / kSeparationSamples));
+    out.push_back(path[at.segment].point(at.t));
+  }
   return out;
 }
 
@@ -57,7 +60,7 @@ SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alte
   for (std::size_t i = 0; i < n; ++i) {
     boxes[i] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
     for (const Candidate& c : alternatives[i]) {
-      const auto b = curve_box(c.curve);
+      const auto b = path_box(c.segments());
       boxes[i] = {std::min(boxes[i][0], b[0]), std::min(boxes[i][1], b[1]), std::max(boxes[i][2], b[2]),
                   std::max(boxes[i][3], b[3])};
     }
@@ -70,7 +73,7 @@ SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alte
   std::vector<std::size_t> chosen(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (!neighbours[i].empty())
-      for (const Candidate& c : alternatives[i]) samples[i].push_back(sampled_positions(c.curve));
+      for (const Candidate& c : alternatives[i]) samples[i].push_back(sampled_positions(c.segments()));
   for (int sweep = 0; sweep < 3; ++sweep)
     for (std::size_t i = 0; i < n; ++i) {
       if (neighbours[i].empty()) continue;
@@ -96,11 +99,13 @@ SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alte
 }  // namespace
 
 // Up to `count` feasible paths of length `target` (to kCommonLengthTolerance), spread over the
-// feasible set (alternatives for separation conflicts). From feasible anchors no longer than
-// target (the shortest path first, then the grid's, longest first), rays in log (c0, c5) on
-// the anchor's Hermite branch are followed until the length passes target, and the crossing
-// is solved; each solution is re-decided.
-std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& from, double target, int count) {
+// feasible set (alternatives for separation conflicts). A chain is solved to the length first
+// (chain_of_length). From feasible single-quintic anchors no longer than target (the shortest
+// path first, then the grid's, longest first), rays in log (c0, c5) on the anchor's Hermite
+// branch are followed until the length passes target, and the crossing is solved; each
+// solution is re-decided. With none, and `chains`, a chain of that length (chain_of_length).
+std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& from, double target, int count,
+                                bool chains) {
   std::vector<Candidate> out;
   if (from.shortest.length > target * (1 + kCommonLengthTolerance)) return out;
   const auto log_distance = [](const Candidate& a, const Candidate& b) {
@@ -108,13 +113,19 @@ std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& 
   };
   const auto distinct = [&](const Candidate& c) {
     for (const Candidate& o : out)
-      if (log_distance(c, o) < kDistinct) return false;
+      if (!o.chain && log_distance(c, o) < kDistinct) return false;
     return true;
   };
-  std::vector<Candidate> anchors{from.shortest};
+  std::vector<Candidate> anchors;
+  if (from.shortest.chain) {
+    if (auto c = problem.chain_of_length(from.shortest, target)) out.push_back(std::move(*c));
+  } else {
+    anchors.push_back(from.shortest);
+  }
+  const std::size_t singles = anchors.size();
   for (const Candidate& c : from.feasible)
     if (c.length <= target) anchors.push_back(c);
-  std::stable_sort(anchors.begin() + 1, anchors.end(), [](const Candidate& a, const Candidate& b) { return a.length > b.length; });
+  std::stable_sort(anchors.begin() + singles, anchors.end(), [](const Candidate& a, const Candidate& b) { return a.length > b.length; });
   // Both speeds up first (the paper's way of lengthening), then one, then against each other.
   static constexpr int kRays[8][2] = {{1, 1}, {1, 0}, {0, 1}, {1, -1}, {-1, 1}, {-1, 0}, {0, -1}, {-1, -1}};
   int anchors_tried = 0;
@@ -134,6 +145,9 @@ std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& 
       if (c && distinct(*c) && problem.feasible(*c)) out.push_back(*c);
     }
   }
+  // No single quintic of this length: a chain, when chains are allowed.
+  if (out.empty() && chains && !from.shortest.chain)
+    if (auto c = problem.chain_of_length(from.shortest, target)) out.push_back(std::move(*c));
   return out;
 }
 
@@ -148,7 +162,8 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
     a.chosen.assign(n, 0);
     std::string ids;
     for (std::size_t i = 0; i < n; ++i) {
-      a.alternatives[i] = solve_to(problems[i], anchors[i], length, separation > 0 ? kAlternatives : 1);
+      a.alternatives[i] = solve_to(problems[i], anchors[i], length, separation > 0 ? kAlternatives : 1,
+                                   options.mode == PlanMode::optimal && options.chains);
       if (a.alternatives[i].empty()) {
         a.short_of.push_back(i);
         ids += (ids.empty() ? "" : ", ") + problems[i].spec().id;
@@ -162,8 +177,8 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
     if (choice.sampled_conflict) {
       a.separation.failing = {*choice.sampled_conflict};
     } else {
-      std::vector<PHQuintic<double>> paths;
-      for (std::size_t i = 0; i < n; ++i) paths.push_back(a.path(i).curve);
+      std::vector<std::span<const PHQuintic<double>>> paths;
+      for (std::size_t i = 0; i < n; ++i) paths.push_back(a.path(i).segments());
       a.separation = check_separation(paths, separation);
     }
     if (!a.separation.failing.empty()) {

@@ -13,14 +13,17 @@
 namespace phplan {
 
 // Where a UAV's paths of a given length are sought from: a feasible path no longer than it
-// (the shortest known), and other feasible paths (e.g. a grid's).
+// (the shortest known: a single quintic, or a chain that is solved to the length), and other
+// feasible single quintics (e.g. a grid's).
 struct LengthAnchors {
   Candidate shortest;
   std::vector<Candidate> feasible;
 };
 
-// Up to `count` feasible paths of length `target` (to kCommonLengthTolerance), spread apart.
-std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& anchors, double target, int count);
+// Up to `count` feasible paths of length `target` (to kCommonLengthTolerance), spread apart; a
+// chain of that length where no single quintic has it, when `chains`.
+std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& anchors, double target, int count,
+                                bool chains);
 
 struct CommonLength {
   double length = 0;

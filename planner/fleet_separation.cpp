@@ -30,11 +30,20 @@ std::vector<std::pair<int, int>> close_pairs(const std::vector<std::array<double
   return out;
 }
 
-FleetSeparation check_separation(const std::vector<PHQuintic<double>>& paths, double required) {
+std::array<double, 4> path_box(std::span<const PHQuintic<double>> path) {
+  std::array<double, 4> box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  for (const auto& segment : path) {
+    const auto b = curve_box(segment);
+    box = {std::min(box[0], b[0]), std::min(box[1], b[1]), std::max(box[2], b[2]), std::max(box[3], b[3])};
+  }
+  return box;
+}
+
+FleetSeparation check_separation(const std::vector<std::span<const PHQuintic<double>>>& paths, double required) {
   FleetSeparation out;
   if (paths.size() < 2) return out;
   std::vector<std::array<double, 4>> boxes;
-  for (const auto& p : paths) boxes.push_back(curve_box(p));
+  for (const auto& p : paths) boxes.push_back(path_box(p));
 
   std::map<std::pair<int, int>, SeparationCertificate> certified;
   const auto check = [&](const std::pair<int, int>& pr) {

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -25,7 +26,11 @@ struct FleetSeparation {
   long exact_pairs = 0;  // pairs that needed the certificate (the rest: boxes far enough apart)
 };
 
-FleetSeparation check_separation(const std::vector<PHQuintic<double>>& paths, double required);
+// Each path is one PH quintic or a chain of them flown in order.
+FleetSeparation check_separation(const std::vector<std::span<const PHQuintic<double>>>& paths, double required);
+
+// A box {xmin, ymin, xmax, ymax} that certainly contains every segment of the path.
+std::array<double, 4> path_box(std::span<const PHQuintic<double>> path);
 
 // The broad phase: pairs (i < j) whose boxes {xmin, ymin, xmax, ymax} are less than
 // `threshold` apart (a certain lower bound on the distance of what they hold), by sort and sweep.

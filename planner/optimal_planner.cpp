@@ -1,6 +1,7 @@
 // Optimal mode: the least common length every UAV can fly, each UAV solved to it, separation
 // certified across the fleet.
 #include "common_length.h"
+#include "dubins.h"
 #include "measures.h"
 #include "path_search.h"
 #include "plan_stages.h"
@@ -18,12 +19,33 @@ constexpr int kGrid = 24;
 constexpr double kLowest = 0.05, kHighest = 5.0;
 // Near misses climbed into feasibility, and feasible starts refined towards the shortest.
 constexpr std::size_t kRepairs = 6, kStarts = 3;
+// A single quintic stays the choice unless a chain is shorter by more than this (relative); no
+// chain is sought when the single quintic is within it of the Dubins bound (no path is shorter).
+constexpr double kChainGain = 0.02;
+// A single quintic this far above the Dubins bound gets the full chain search beside it.
+constexpr double kFarAboveDubins = 1.25;
 
 struct FeasibleMap {
   std::vector<Candidate> feasible;       // certified feasible grid points
   std::vector<Candidate> all;            // every grid point with a curve
   std::optional<Candidate> shortest;     // refined minimum-length feasible path
+  std::optional<Candidate> chain;        // a multi-segment path, when it beats `shortest`
+  // The path the UAV is planned with: the chain when there is one, else the single quintic.
+  const std::optional<Candidate>& flown() const { return chain ? chain : shortest; }
 };
+
+// A chain beside the feasible single quintic, when it is more than kChainGain shorter: a quick
+// search, or the full one when the single quintic is far above the Dubins bound (a detour or a
+// loop that zones force).
+std::optional<Candidate> better_chain(const UavProblem& problem, const Candidate& single) {
+  const UavSpec& spec = problem.spec();
+  const double dubins = dubins_shortest_path(spec.start, spec.goal, spec.min_turn_radius).length();
+  if (single.length <= (1 + kChainGain) * dubins) return std::nullopt;
+  auto chain = problem.shortest_chain(single.length > kFarAboveDubins * dubins ? UavProblem::ChainSearch::full
+                                                                               : UavProblem::ChainSearch::quick);
+  if (chain && single.length <= (1 + kChainGain) * chain->length) return std::nullopt;
+  return chain;
+}
 
 // Picks up to `count` of `from` (in their order) at least `apart` from each other in log speed.
 std::vector<Candidate> spread(const std::vector<Candidate>& from, std::size_t count, double apart) {
@@ -100,12 +122,29 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
   std::vector<FeasibleMap> maps;
   for (const UavProblem& p : problems) {
     maps.push_back(map_feasible(p));
-    const FeasibleMap& m = maps.back();
+    FeasibleMap& m = maps.back();
+    // Without a feasible single quintic, the full chain search.
+    if (options.chains && !m.shortest) m.chain = problems[maps.size() - 1].shortest_chain();
     std::ostringstream line;
     line << "optimal: " << p.spec().id << ": " << m.feasible.size() << " of " << m.all.size()
          << " (c0, c5) grid points certified feasible";
     if (m.shortest) line << ", shortest feasible length " << m.shortest->length;
+    if (m.chain) line << "; a chain of " << m.chain->chain->segments.size() << " PH quintics, length " << m.chain->length;
     progress(options, line.str());
+  }
+  // A chain shorter than a feasible single quintic lowers the common length only for the UAV
+  // that sets it: the longest UAV gets a quick chain search, and again whoever is longest after.
+  std::vector<bool> looked(n, false);
+  for (;;) {
+    std::optional<std::size_t> longest;
+    for (std::size_t i = 0; i < n; ++i)
+      if (maps[i].flown() && (!longest || maps[i].flown()->length > maps[*longest].flown()->length)) longest = i;
+    if (!options.chains || !longest || looked[*longest] || maps[*longest].chain) break;
+    looked[*longest] = true;
+    maps[*longest].chain = better_chain(problems[*longest], *maps[*longest].shortest);
+    if (const auto& c = maps[*longest].chain)
+      progress(options, "optimal: " + problems[*longest].spec().id + ": a chain of " + std::to_string(c->chain->segments.size()) +
+                            " PH quintics, length " + std::to_string(c->length) + ", is shorter");
   }
   const auto search_of = [&](std::size_t i) {
     SearchReport s;
@@ -122,14 +161,16 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
   // A UAV with no feasible path: the plan is infeasible; each UAV still gets its best path.
   std::vector<std::string> infeasible;
   for (std::size_t i = 0; i < n; ++i)
-    if (!maps[i].shortest) infeasible.push_back(problems[i].spec().id);
+    if (!maps[i].flown()) infeasible.push_back(problems[i].spec().id);
   if (!infeasible.empty()) {
     for (std::size_t i = 0; i < n; ++i) {
-      const bool ok = maps[i].shortest.has_value();
-      UavReport u = problems[i].certify(ok ? *maps[i].shortest : least_violating(problems[i], maps[i]), scenario.zone_ids, false);
+      const bool ok = maps[i].flown().has_value();
+      UavReport u = problems[i].certify(ok ? *maps[i].flown() : least_violating(problems[i], maps[i]), scenario.zone_ids, false);
       u.search = search_of(i);
       u.status = ok ? "solved" : "infeasible";
-      if (!ok) u.reason = u.id + ": no certified-feasible path in the searched (c0, c5) range; least violating: " + violation(u);
+      if (!ok)
+        u.reason = u.id + ": no certified-feasible path in the searched (c0, c5) range nor a chain on its Dubins skeletons; "
+                          "least violating: " + violation(u);
       report.uavs.push_back(std::move(u));
     }
     report.status = "infeasible";
@@ -143,25 +184,29 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
   // The least common length: the longest of the UAVs' shortest feasible lengths.
   std::size_t limiting = 0;
   for (std::size_t i = 1; i < n; ++i)
-    if (maps[i].shortest->length > maps[limiting].shortest->length) limiting = i;
-  const double least = maps[limiting].shortest->length;
+    if (maps[i].flown()->length > maps[limiting].flown()->length) limiting = i;
+  const double least = maps[limiting].flown()->length;
   progress(options, "optimal: least common length " + std::to_string(least) + " (set by " + problems[limiting].spec().id + ")");
 
   std::vector<LengthAnchors> anchors;
-  for (const FeasibleMap& m : maps) anchors.push_back({*m.shortest, m.feasible});
+  for (const FeasibleMap& m : maps) anchors.push_back({*m.flown(), m.feasible});
   const CommonLength best = find_common_length(problems, anchors, least, scenario.separation, options, "optimal");
 
   for (std::size_t i = 0; i < n; ++i) {
     const bool served = !best.alternatives[i].empty();
-    UavReport u = problems[i].certify(served ? best.path(i) : *maps[i].shortest,
-                                      scenario.zone_ids, false);
+    UavReport u = problems[i].certify(served ? best.path(i) : *maps[i].flown(), scenario.zone_ids, false);
     u.search = search_of(i);
     u.status = served ? "solved" : "infeasible";
-    if (!served)
+    if (!served) {
+      const auto& lengths = u.search->feasible_lengths;
       u.reason = u.id + ": no certified-feasible path of the common length " + std::to_string(best.length) +
-                 " found (equal-length constraint; its feasible grid lengths span [" +
-                 std::to_string(u.search->feasible_lengths->first) + ", " +
-                 std::to_string(u.search->feasible_lengths->second) + "])";
+                 " found (equal-length constraint; " +
+                 (maps[i].chain ? "its chain is " + std::to_string(maps[i].chain->length) + " long, " : std::string()) +
+                 (lengths ? "its feasible grid lengths span [" + std::to_string(lengths->first) + ", " +
+                                std::to_string(lengths->second) + "]"
+                          : std::string("no single quintic is feasible")) +
+                 ")";
+    }
     report.uavs.push_back(std::move(u));
   }
   if (best.separation.tightest) {

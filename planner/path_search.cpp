@@ -1,6 +1,7 @@
 #include "path_search.h"
 
 #include "plan.h"
+#include "secant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,30 +17,11 @@ std::optional<Candidate> solve_length(const UavProblem& problem, const Candidate
   };
   const std::optional<Candidate> hi = at(1);
   if (!hi) return std::nullopt;
-  double l_lo = 0, l_hi = 1, f_lo = a.length - target, f_hi = hi->length - target;
+  const double l_lo = 0, l_hi = 1, f_lo = a.length - target, f_hi = hi->length - target;
   if (std::abs(f_lo) <= tol) return a;
   if (std::abs(f_hi) <= tol) return hi;
   if (f_lo * f_hi > 0) return std::nullopt;
-  int kept = 0;  // Illinois: -1 / +1 when the last step replaced the low / high end
-  for (int it = 0; it < 100; ++it) {
-    double lambda = (l_lo * f_hi - l_hi * f_lo) / (f_hi - f_lo);
-    if (!(lambda > l_lo && lambda < l_hi) || it % 8 == 7) lambda = 0.5 * (l_lo + l_hi);  // keep shrinking
-    if (!(lambda > l_lo && lambda < l_hi)) break;  // the bracket is down to rounding
-    const auto c = at(lambda);
-    if (!c) return std::nullopt;
-    const double f = c->length - target;
-    if (std::abs(f) <= tol) return c;
-    if ((f < 0) == (f_lo < 0)) {
-      l_lo = lambda, f_lo = f;
-      if (kept == -1) f_hi /= 2;  // the high end stayed twice: pull the secant towards it
-      kept = -1;
-    } else {
-      l_hi = lambda, f_hi = f;
-      if (kept == 1) f_lo /= 2;
-      kept = 1;
-    }
-  }
-  return std::nullopt;
+  return solve_by_secant(l_lo, f_lo, l_hi, f_hi, tol, at, [&](const Candidate& c) { return c.length - target; });
 }
 
 std::vector<Candidate> nearest_ring(const UavProblem& problem, const Candidate& from, double ratio, double lo,

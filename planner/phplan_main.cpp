@@ -14,6 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -118,7 +119,16 @@ int run_verify(const std::string& scenario_path, const std::string& report_path,
     out["scenario"] = scenario.name;
     out["ok"] = v.ok();
     out["uavs"] = nlohmann::ordered_json::array();
-    for (const VerifiedUav& u : v.uavs) out["uavs"].push_back(to_ordered_json(u.uav));
+    for (const VerifiedUav& u : v.uavs) {
+      nlohmann::ordered_json entry = to_ordered_json(u.uav);
+      if (!u.joints.empty()) {
+        entry["joints"] = nlohmann::ordered_json::array();
+        for (const JointCheck& j : u.joints)
+          entry["joints"].push_back({{"joint", j.joint}, {"position_gap", j.position_gap}, {"tangent_angle", j.tangent_angle},
+                                     {"curvature_gap", j.curvature_gap}, {"g2", j.ok()}});
+      }
+      out["uavs"].push_back(std::move(entry));
+    }
     out["equal_lengths"] = v.equal_lengths;
     out["length_spread"] = v.length_spread;
     out["separation"] = nlohmann::ordered_json::array();
@@ -132,14 +142,17 @@ int run_verify(const std::string& scenario_path, const std::string& report_path,
     out["failures"] = v.failures;
     std::cout << out.dump(2) << "\n";
   } else {
-    std::printf("%-10s %-14s %-24s %-24s %s\n", "uav", "length", "max |kappa| (limit)", "min clearance (req.)", "pose");
+    std::printf("%-10s %-14s %-9s %-24s %-24s %s\n", "uav", "length", "segments", "max |kappa| (limit)", "min clearance (req.)",
+                "pose, joints");
     for (const VerifiedUav& u : v.uavs) {
       const auto& k = *u.uav.curvature;
       const auto& c = *u.uav.clearance;
-      std::printf("%-10s %-14s %-24s %-24s %s\n", u.uav.id.c_str(), fixed(u.uav.curve.arc_length(), 10).c_str(),
+      const bool joints_ok = std::all_of(u.joints.begin(), u.joints.end(), [](const JointCheck& j) { return j.ok(); });
+      std::printf("%-10s %-14s %-9zu %-24s %-24s %s, %s\n", u.uav.id.c_str(),
+                  fixed(round_to_nearest(chain_length(u.uav.segments)), 10).c_str(), u.uav.segments.size(),
                   (fixed(k.upper) + " (" + fixed(k.limit) + ") " + (k.certified ? "ok" : "FAIL")).c_str(),
                   (fixed(c.lower) + " (" + fixed(c.required) + ") " + (c.certified ? "ok" : "FAIL")).c_str(),
-                  u.pose_ok ? "ok" : "FAIL");
+                  u.pose_ok ? "ok" : "FAIL", u.joints.empty() ? "-" : joints_ok ? "ok" : "FAIL");
     }
     for (std::size_t i = 0; i < v.separations.size(); ++i)
       std::printf("separation %s/%s: min %s (required %s) %s\n", v.pairs[i].first.c_str(), v.pairs[i].second.c_str(),

@@ -1,5 +1,6 @@
 #include "plan.h"
 
+#include "ph_chain.h"
 #include "plan_stages.h"
 
 namespace phplan {
@@ -31,7 +32,7 @@ void finalize_status(PlanReport& report) {
   }
   const Rational common(*report.common_length);
   for (UavReport& u : report.uavs)
-    u.common_length_deviation = round_to_nearest(Rational((u.curve.convert<Rational>().arc_length() - common) / common));
+    u.common_length_deviation = round_to_nearest(Rational((chain_length(u.segments) - common) / common));
 }
 
 PlanReport plan_scenario(const Scenario& scenario, const PlanOptions& options) {

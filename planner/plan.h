@@ -1,7 +1,7 @@
 // `phplan plan`: a scenario in, a certified simultaneous-arrival plan out (docs/planner.md).
 //
-// Two modes over the same path family (per UAV, the least-bending-energy PH quintic through its
-// poses with end speeds c0, c5):
+// Two modes (per UAV, the least-bending-energy PH quintic through its poses with end speeds
+// c0, c5; optimal mode also chains of PH quintics where one quintic cannot serve or is longer):
 // - paper: the seed paper's pipeline, stage by stage (initial -> curvature -> safety -> equal
 //   length to the longest), each stage's paths and certificates recorded in the report;
 // - optimal: per UAV the certified-feasible part of the (c0, c5) plane and the lengths it
@@ -25,6 +25,9 @@ enum class PlanMode { paper, optimal };
 struct PlanOptions {
   PlanMode mode = PlanMode::optimal;
   std::function<void(const std::string&)> progress;  // one line per stage and UAV; empty: quiet
+  // Optimal mode: UAVs may fly chains of PH quintics (docs/planner.md, "Chains"); false keeps
+  // every UAV on a single quintic (the benchmarks' baseline).
+  bool chains = true;
 };
 
 PlanReport plan_scenario(const Scenario& scenario, const PlanOptions& options);

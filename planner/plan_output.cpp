@@ -1,5 +1,6 @@
 #include "plan_output.h"
 
+#include "ph_chain.h"
 #include "trajectory.h"
 
 #include <cmath>
@@ -16,12 +17,12 @@ PlanOutputs compose_outputs(const PlanReport& report, std::string_view scenario_
   out.files.emplace_back("scenario.json", std::string(scenario_text));
   if (report.status != "solved") return out;  // no trajectory a controller could mistake for a plan
   for (const UavReport& u : report.uavs) {
-    const double rows = u.curve.arc_length() / (speed * dt);
+    const double rows = round_to_nearest(chain_length(u.segments)) / (speed * dt);
     if (!(rows <= kMaxTrajectoryRows))
       throw InputError("--dt", "UAV \"" + u.id + "\"'s trajectory would have " + std::to_string(rows) +
                                    " rows (more than " + std::to_string(kMaxTrajectoryRows) +
                                    "); choose a larger --dt or --speed");
-    out.files.emplace_back(u.id + ".csv", trajectory_csv(u.curve, speed, dt));
+    out.files.emplace_back(u.id + ".csv", trajectory_csv(u.segments, speed, dt));
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "report.h"
 
+#include "ph_chain.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -23,7 +25,7 @@ using ojson = nlohmann::ordered_json;
 // Writing
 
 // The exact rational length, rounded to nearest (GMP's get_d truncates).
-double exact_length(const PHQuintic<double>& curve) { return round_to_nearest(curve.convert<Rational>().arc_length()); }
+double exact_length(std::span<const PHQuintic<double>> segments) { return round_to_nearest(chain_length(segments)); }
 
 template <class J>
 J number(double x) {
@@ -46,6 +48,7 @@ J curvature_json(const CurvatureCertificate& c) {
   if (c.witness_t) j["witness_t"] = number<J>(*c.witness_t);
   if (c.witness_exact) j["witness_t_exact"] = *c.witness_exact;
   if (c.cusp) j["cusp"] = true;
+  if (c.segment) j["segment"] = *c.segment;
   j["nodes"] = c.nodes;
   j["exact_fallback"] = c.exact_fallback;
   return j;
@@ -61,6 +64,7 @@ J clearance_json(const ClearanceCertificate& c, const std::optional<std::string>
   j["certified"] = c.certified;
   if (c.witness_t) j["witness_t"] = number<J>(*c.witness_t);
   if (c.witness_exact) j["witness_t_exact"] = *c.witness_exact;
+  if (c.segment) j["segment"] = *c.segment;
   j["nodes"] = c.nodes;
   j["exact_fallback"] = c.exact_fallback;
   return j;
@@ -100,6 +104,22 @@ J search_json(const SearchReport& s) {
   return j;
 }
 
+// start, preimage, bezier and length of one curve, into j.
+template <class J>
+void curve_json(J& j, const PHQuintic<double>& curve) {
+  j["start"] = point<J>(curve.start());
+  const auto& w = curve.preimage();
+  J pre = J::object();
+  pre["w0"] = point<J>(w[0]);
+  pre["w1"] = point<J>(w[1]);
+  pre["w2"] = point<J>(w[2]);
+  j["preimage"] = std::move(pre);
+  J bez = J::array();
+  for (const auto& p : curve.control_points()) bez.push_back(point<J>(p));
+  j["bezier"] = std::move(bez);
+  j["length"] = number<J>(exact_length(std::span(&curve, 1)));
+}
+
 template <class J>
 J uav_json(const UavReport& u) {
   J j = J::object();
@@ -108,18 +128,25 @@ J uav_json(const UavReport& u) {
   if (u.reason) j["reason"] = *u.reason;
   if (u.c0) j["c0"] = number<J>(*u.c0);
   if (u.c5) j["c5"] = number<J>(*u.c5);
-  j["start"] = point<J>(u.curve.start());
-  const auto& w = u.curve.preimage();
-  J pre = J::object();
-  pre["w0"] = point<J>(w[0]);
-  pre["w1"] = point<J>(w[1]);
-  pre["w2"] = point<J>(w[2]);
-  j["preimage"] = std::move(pre);
-  J bez = J::array();
-  for (const auto& p : u.curve.control_points()) bez.push_back(point<J>(p));
-  j["bezier"] = std::move(bez);
-  const double length = exact_length(u.curve);
-  j["length"] = number<J>(length);
+  const double length = exact_length(u.segments);
+  if (u.segments.size() == 1) {
+    curve_json(j, u.segments.front());
+  } else {
+    j["start"] = point<J>(u.segments.front().start());
+    J segments = J::array();
+    for (std::size_t k = 0; k < u.segments.size(); ++k) {
+      J seg = J::object();
+      curve_json(seg, u.segments[k]);
+      if (k < u.segment_certificates.size()) {
+        const SegmentReport& c = u.segment_certificates[k];
+        if (c.curvature) seg["curvature"] = curvature_json<J>(*c.curvature);
+        if (c.clearance) seg["clearance"] = clearance_json<J>(*c.clearance, c.nearest_zone_id);
+      }
+      segments.push_back(std::move(seg));
+    }
+    j["segments"] = std::move(segments);
+    j["length"] = number<J>(length);
+  }
   if (u.end_error) j["end_error"] = number<J>(*u.end_error);
   if (u.dubins_length) {
     j["dubins_length"] = number<J>(*u.dubins_length);
@@ -181,7 +208,8 @@ void keys(const json& j, const std::string& path, bool strict, std::initializer_
 
 CurvatureCertificate parse_curvature(const json& j, const std::string& p, bool strict) {
   object(j, p);
-  keys(j, p, strict, {"lower", "upper", "limit", "certified", "witness_t", "witness_t_exact", "cusp", "nodes", "exact_fallback"});
+  keys(j, p, strict,
+       {"lower", "upper", "limit", "certified", "witness_t", "witness_t_exact", "cusp", "segment", "nodes", "exact_fallback"});
   CurvatureCertificate c;
   c.lower = real(required(j, p, "lower"), member(p, "lower"));
   c.upper = real(required(j, p, "upper"), member(p, "upper"));
@@ -190,6 +218,7 @@ CurvatureCertificate parse_curvature(const json& j, const std::string& p, bool s
   if (const json* v = optional(j, "witness_t")) c.witness_t = real(*v, member(p, "witness_t"));
   if (const json* v = optional(j, "witness_t_exact")) c.witness_exact = string(*v, member(p, "witness_t_exact"));
   if (const json* v = optional(j, "cusp")) c.cusp = boolean(*v, member(p, "cusp"));
+  if (const json* v = optional(j, "segment")) c.segment = static_cast<int>(integer(*v, member(p, "segment")));
   if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
   if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
   return c;
@@ -199,7 +228,7 @@ ClearanceCertificate parse_clearance(const json& j, const std::string& p, bool s
                                      std::optional<std::string>& nearest) {
   object(j, p);
   keys(j, p, strict,
-       {"lower", "upper", "required", "nearest_zone", "certified", "witness_t", "witness_t_exact", "nodes",
+       {"lower", "upper", "required", "nearest_zone", "certified", "witness_t", "witness_t_exact", "segment", "nodes",
         "exact_fallback"});
   ClearanceCertificate c;
   c.lower = real(required(j, p, "lower"), member(p, "lower"));
@@ -210,6 +239,7 @@ ClearanceCertificate parse_clearance(const json& j, const std::string& p, bool s
     nearest = string(*v, member(p, "nearest_zone"));
   if (const json* v = optional(j, "witness_t")) c.witness_t = real(*v, member(p, "witness_t"));
   if (const json* v = optional(j, "witness_t_exact")) c.witness_exact = string(*v, member(p, "witness_t_exact"));
+  if (const json* v = optional(j, "segment")) c.segment = static_cast<int>(integer(*v, member(p, "segment")));
   if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
   if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
   return c;  // nearest_zone (an index into the scenario's zones) is not in the report: -1
@@ -235,18 +265,20 @@ SeparationCertificate parse_separation(const json& j, const std::string& p,
   return c;
 }
 
-UavReport parse_uav(const json& j, const std::string& p, bool strict) {
-  object(j, p);
-  keys(j, p, strict,
-       {"id", "status", "reason", "c0", "c5", "start", "preimage", "bezier", "length", "end_error", "dubins_length",
-        "length_over_dubins", "common_length_deviation", "curvature", "clearance", "paper_offset_test", "search"});
-  UavReport u;
-  u.id = string(required(j, p, "id"), member(p, "id"));
-  if (const json* v = optional(j, "status")) u.status = string(*v, member(p, "status"));
-  if (const json* v = optional(j, "reason")) u.reason = string(*v, member(p, "reason"));
-  if (const json* v = optional(j, "c0")) u.c0 = finite_number(*v, member(p, "c0"));
-  if (const json* v = optional(j, "c5")) u.c5 = finite_number(*v, member(p, "c5"));
-  const Complex<double> start = pair(required(j, p, "start"), member(p, "start"));
+void check_bezier(const json& v, const std::string& bp) {  // derived from the preimage; shape checked only
+  if (!v.is_array() || v.size() != 6) fail(bp, "expected 6 control points [x, y]");
+  for (std::size_t i = 0; i < 6; ++i) {  // may overflow where the definition does not
+    const json& q = v[i];
+    const std::string qp = element(bp, i);
+    if (!q.is_array() || q.size() != 2) fail(qp, "expected [x, y]");
+    real(q[0], element(qp, 0));
+    real(q[1], element(qp, 1));
+  }
+}
+
+// The curve of an entry with `preimage` (a UAV's single quintic, or one segment), starting at
+// `start`.
+PHQuintic<double> parse_curve(const json& j, const std::string& p, bool strict, const Complex<double>& start) {
   const std::string pp = member(p, "preimage");
   const json& pre = object(required(j, p, "preimage"), pp);
   keys(pre, pp, strict, {"w0", "w1", "w2"});
@@ -254,19 +286,53 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   const Complex<double> w0 = pair(required(pre, pp, "w0"), member(pp, "w0"), shape);
   const Complex<double> w1 = pair(required(pre, pp, "w1"), member(pp, "w1"), shape);
   const Complex<double> w2 = pair(required(pre, pp, "w2"), member(pp, "w2"), shape);
-  u.curve = PHQuintic<double>(start, w0, w1, w2);
-  if (const json* v = optional(j, "bezier")) {  // derived from the preimage; shape checked only
-    const std::string bp = member(p, "bezier");
-    if (!v->is_array() || v->size() != 6) fail(bp, "expected 6 control points [x, y]");
-    for (std::size_t i = 0; i < 6; ++i) {  // may overflow where the definition does not
-      const json& q = (*v)[i];
-      const std::string qp = element(bp, i);
-      if (!q.is_array() || q.size() != 2) fail(qp, "expected [x, y]");
-      real(q[0], element(qp, 0));
-      real(q[1], element(qp, 1));
-    }
-  }
+  if (const json* v = optional(j, "bezier")) check_bezier(*v, member(p, "bezier"));
   if (const json* v = optional(j, "length")) real(*v, member(p, "length"));  // derived; checked only
+  return PHQuintic<double>(start, w0, w1, w2);
+}
+
+// segments[k]: {start, preimage, and optionally bezier, length, end_error, curvature, clearance}.
+void parse_segments(const json& v, const std::string& sp, bool strict, UavReport& u) {
+  array(v, sp);
+  if (v.empty()) fail(sp, "expected at least one segment");
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const std::string kp = element(sp, k);
+    const json& seg = object(v[k], kp);
+    keys(seg, kp, strict, {"start", "preimage", "bezier", "length", "end_error", "curvature", "clearance"});
+    u.segments.push_back(parse_curve(seg, kp, strict, pair(required(seg, kp, "start"), member(kp, "start"))));
+    if (const json* e = optional(seg, "end_error")) real(*e, member(kp, "end_error"));  // derived; checked only
+    SegmentReport c;
+    if (const json* e = optional(seg, "curvature")) c.curvature = parse_curvature(*e, member(kp, "curvature"), strict);
+    if (const json* e = optional(seg, "clearance"))
+      c.clearance = parse_clearance(*e, member(kp, "clearance"), strict, c.nearest_zone_id);
+    u.segment_certificates.push_back(std::move(c));
+  }
+}
+
+UavReport parse_uav(const json& j, const std::string& p, bool strict) {
+  object(j, p);
+  keys(j, p, strict,
+       {"id", "status", "reason", "c0", "c5", "start", "preimage", "segments", "bezier", "length", "end_error",
+        "dubins_length", "length_over_dubins", "common_length_deviation", "curvature", "clearance",
+        "paper_offset_test", "search"});
+  UavReport u;
+  u.id = string(required(j, p, "id"), member(p, "id"));
+  if (const json* v = optional(j, "status")) u.status = string(*v, member(p, "status"));
+  if (const json* v = optional(j, "reason")) u.reason = string(*v, member(p, "reason"));
+  if (const json* v = optional(j, "c0")) u.c0 = finite_number(*v, member(p, "c0"));
+  if (const json* v = optional(j, "c5")) u.c5 = finite_number(*v, member(p, "c5"));
+  const json* segments = optional(j, "segments");
+  if (segments && optional(j, "preimage")) fail(member(p, "segments"), "give either `preimage` or `segments`, not both");
+  if (segments) {
+    parse_segments(*segments, member(p, "segments"), strict, u);
+    if (optional(j, "bezier")) fail(member(p, "bezier"), "a multi-segment path has bezier per segment");
+    if (const json* v = optional(j, "length")) real(*v, member(p, "length"));  // derived; checked only
+    if (const json* v = optional(j, "start");
+        v && !(pair(*v, member(p, "start")) == u.segments.front().start()))
+      fail(member(p, "start"), "differs from segments[0].start");
+  } else {
+    u.segments.push_back(parse_curve(j, p, strict, pair(required(j, p, "start"), member(p, "start"))));
+  }
   if (const json* v = optional(j, "end_error")) u.end_error = real(*v, member(p, "end_error"));
   if (const json* v = optional(j, "dubins_length")) u.dubins_length = real(*v, member(p, "dubins_length"));
   for (const char* derived : {"length_over_dubins", "common_length_deviation"})

@@ -14,7 +14,9 @@
 // `nodes`, `exact_fallback` and (on failure) `witness_t`; separation carries `nodes` and
 // `witness_s` (when known); the report carries `mode`; a UAV carries `status`, `reason`,
 // `dubins_length`, `length_over_dubins`, `common_length_deviation`, `paper_offset_test` and
-// `search`. Absent optionals
+// `search`; a multi-segment path's `curvature`/`clearance` carry `segment` (the segment of the
+// witness or extreme) and its `segments` entries carry `bezier`, `length` and their own
+// `curvature`/`clearance`. Absent optionals
 // are omitted, never written as null.
 #pragma once
 
@@ -48,14 +50,26 @@ struct SearchReport {
   std::optional<std::pair<double, double>> feasible_lengths;  // [min, max] over feasible points
 };
 
+// One segment's own certificates in a multi-segment path (written inside its `segments` entry).
+struct SegmentReport {
+  std::optional<CurvatureCertificate> curvature;
+  std::optional<ClearanceCertificate> clearance;
+  std::optional<std::string> nearest_zone_id;
+};
+
 struct UavReport {
   std::string id;
   std::optional<std::string> status;  // "solved" or "infeasible" (written by the planner)
   std::optional<std::string> reason;  // with "infeasible": the constraint that failed, and by how much
   std::optional<double> c0, c5;   // the parametric end speeds the curve was built with
-  PHQuintic<double> curve;        // start + preimage: the exact definition of the path
+  // The path: PH quintics flown in order, each exactly its start + preimage (never empty; one
+  // segment is the single-quintic form with `preimage`, more are written as `segments`).
+  std::vector<PHQuintic<double>> segments;
+  // Over the whole path (ph_chain.h: the segments' certificates combined).
   std::optional<CurvatureCertificate> curvature;
   std::optional<ClearanceCertificate> clearance;
+  // Per segment, for multi-segment paths: empty, or one entry per segment.
+  std::vector<SegmentReport> segment_certificates;
   std::optional<std::string> nearest_zone_id;  // written as clearance.nearest_zone
   std::optional<double> end_error;             // |p5 - goal|, computed
   std::optional<double> dubins_length;         // the Dubins shortest length for the same poses and rho
@@ -96,7 +110,8 @@ nlohmann::ordered_json to_ordered_json(const PlanReport& report);
 nlohmann::ordered_json to_ordered_json(const UavReport& uav);
 
 // Reads a report, including one phplan did not write: a UAV needs only `id`, `start` and
-// `preimage`; everything else is optional. Unknown keys are errors, except inside `stages`
+// `preimage`, or `id` and `segments` (each with `start` and `preimage`; the UAV's `start`, when
+// given, must be the first segment's); everything else is optional. Unknown keys are errors, except inside `stages`
 // items, which are read leniently (unknown keys ignored, non-object `uavs` entries skipped).
 // Wrong types are InputError naming the JSON path, e.g. "uavs[0].preimage.w1: expected [re, im]".
 // `bezier` and `length` are derived from start + preimage, so they are shape-checked and

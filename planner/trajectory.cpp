@@ -1,6 +1,6 @@
 #include "trajectory.h"
 
-#include "measures.h"
+#include "ph_chain.h"
 
 #include <charconv>
 #include <cmath>
@@ -29,20 +29,21 @@ void row(std::string& out, const PHQuintic<double>& curve, double time, double s
 
 }  // namespace
 
-std::string trajectory_csv(const PHQuintic<double>& curve, double speed, double dt) {
+std::string trajectory_csv(std::span<const PHQuintic<double>> path, double speed, double dt) {
   if (!(std::isfinite(speed) && speed > 0)) throw std::invalid_argument("speed: expected a finite number > 0");
   if (!(std::isfinite(dt) && dt > 0)) throw std::invalid_argument("dt: expected a finite number > 0");
-  const ArcLengthInverse inverse(curve);
-  const double length = inverse.length();
+  const ChainArcLength along(path);
+  const double length = along.length();
   std::string out = "time,s,x,y,heading_deg,curvature\n";
   // Steps are k * dt (not accumulated sums, which drift); a step within rounding of the
   // arrival is the arrival row itself.
   for (long k = 0;; ++k) {
     const double time = k * dt, s = speed * time;
     if (s >= length * (1 - 1e-12)) break;
-    row(out, curve, time, s, k == 0 ? 0.0 : inverse(s));
+    const ChainArcLength::Location at = along.locate(s);
+    row(out, path[at.segment], time, s, at.t);
   }
-  row(out, curve, length / speed, length, 1.0);
+  row(out, path.back(), length / speed, length, 1.0);
   return out;
 }
 

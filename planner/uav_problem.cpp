@@ -2,7 +2,12 @@
 
 #include "dubins.h"
 #include "hermite.h"
+#include "measures.h"
+#include "ph_chain.h"
+#include "plan.h"
+#include "via_route.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -17,8 +22,23 @@ UavProblem::UavProblem(const UavSpec& spec, const ZoneIndex& zones, std::string 
 
 namespace {
 
+// Samples of the max |kappa| estimate and of the clearance in a chain's refinement.
+constexpr int kChainKappaSamples = 64, kChainClearanceSamples = 48;
+// A via route keeps this many turn radii beyond the safety margin from the zones (the chain
+// cuts the route's corners).
+constexpr double kRouteRoom = 0.1;
+// Skeletons a quick chain search tries (direct ones only), and the chains its refinements fit
+// at most.
+constexpr std::size_t kQuickSkeletons = 2;
+constexpr long kQuickRefineFits = 400;
+// A chain this close to the Dubins bound ends the search over skeletons.
+constexpr double kGoodChain = 1.1;
+// Detours for a chain of a given length: the skeleton's radius in turn radii, and how much
+// shorter than the target the skeleton is made (the chain then grows to the target).
+constexpr double kDetourInflation = 1.05, kDetourShortfall = 0.02;
+
 std::optional<Candidate> candidate(double c0, double c5, int branch, const PHQuintic<double>& curve) {
-  Candidate c{c0, c5, branch, curve, round_to_nearest(curve.convert<Rational>().arc_length())};
+  Candidate c{c0, c5, branch, curve, round_to_nearest(curve.convert<Rational>().arc_length()), nullptr};
   if (!std::isfinite(c.length)) return std::nullopt;
   return c;
 }
@@ -42,30 +62,180 @@ std::optional<Candidate> UavProblem::build_on_branch(double c0, double c5, int b
   }
 }
 
-bool UavProblem::curvature_holds(const Candidate& c) const { return decide_curvature(c.curve, kappa_max()).holds; }
+bool UavProblem::curvature_holds(const Candidate& c) const {
+  for (const JointCheck& j : check_joints(c.segments(), kappa_max()))
+    if (!j.ok()) return false;
+  for (const auto& segment : c.segments())
+    if (!decide_curvature(segment, kappa_max()).holds) return false;
+  return true;
+}
 
 bool UavProblem::clearance_holds(const Candidate& c) const {
-  return phplan::clearance_holds(c.curve, zones_, spec_.safety_margin);
+  for (const auto& segment : c.segments())
+    if (!phplan::clearance_holds(segment, zones_, spec_.safety_margin)) return false;
+  return true;
 }
 
 double UavProblem::clearance_estimate(const Candidate& c) const {
+  double least = INFINITY;
+  for (const auto& segment : c.segments()) least = std::min(least, clearance_estimate(segment));
+  return least;
+}
+
+double UavProblem::clearance_estimate(const PHQuintic<double>& curve) const {
   const double cap = spec_.safety_margin + 1;
   std::vector<Zone> near;
-  for (int k : zones_.near(curve_box(c.curve), cap)) near.push_back(zones_.zones()[k]);
+  for (int k : zones_.near(curve_box(curve), cap)) near.push_back(zones_.zones()[k]);
   if (near.empty()) return cap;
-  return std::min(cap, certify_clearance(c.curve, near, cap, 1e-3).lower);
+  return std::min(cap, certify_clearance(curve, near, cap, 1e-3).lower);
+}
+
+double UavProblem::segment_excess(const PHQuintic<double>& segment, double margin) const {
+  const double rho = spec_.min_turn_radius;
+  const double bending = std::max(0.0, max_abs_curvature_estimate(segment, nullptr, 0, 1, kChainKappaSamples) * rho - (1 - margin));
+  const double wanted = spec_.safety_margin + margin * rho;
+  const std::vector<int> near = zones_.near(curve_box(segment), wanted);
+  if (near.empty()) return bending;
+  // Sampled: a search objective, cheap enough for every move of the refinement.
+  double least = INFINITY;
+  for (int i = 0; i <= kChainClearanceSamples; ++i) {
+    const Complex<double> p = segment.point(static_cast<double>(i) / kChainClearanceSamples);
+    for (int k : near) least = std::min(least, signed_distance_estimate(p, zones_.zones()[k]));
+  }
+  return bending + std::max(0.0, wanted - least) / rho;
+}
+
+std::optional<Candidate> UavProblem::certified_chain(ChainCandidate chain) const {
+  Candidate c;
+  c.length = chain.length;
+  c.chain = std::make_shared<const ChainCandidate>(std::move(chain));
+  if (!feasible(c)) return std::nullopt;
+  return c;
+}
+
+std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
+  const double rho = spec_.min_turn_radius;
+  const JointPattern arcs_only{.min_straight = INFINITY}, with_straights{};
+  // Via poses around the zones near the straight line, when it is blocked (via_route.h).
+  const Pose& from = spec_.start;
+  const Pose& to = spec_.goal;
+  const std::array<double, 4> ends{std::min(from.x, to.x), std::min(from.y, to.y), std::max(from.x, to.x), std::max(from.y, to.y)};
+  std::vector<Pose> route{from};
+  if (search == ChainSearch::full) {
+    std::vector<Zone> near;
+    for (int k : zones_.near(ends, scale_ + 4 * rho)) near.push_back(zones_.zones()[k]);
+    for (const Pose& via : via_route(from, to, near, spec_.safety_margin + kRouteRoom * rho)) route.push_back(via);
+  }
+  route.push_back(to);
+  // Skeletons in the order they tend to give short chains (a route around zones first, then the
+  // shortest Dubins word of a slightly larger radius, ...): the first certified chain within
+  // kGoodChain of the Dubins bound is kept, else the shortest certified one.
+  struct Skeleton {
+    JointPattern pattern;
+    double inflation;
+    std::size_t word_rank;  // among the words that exist, by skeleton length; via routes: -1
+  };
+  constexpr std::size_t kRoute = static_cast<std::size_t>(-1);
+  std::vector<Skeleton> skeletons;
+  if (route.size() > 2)
+    skeletons = {{arcs_only, 1.05, kRoute}, {with_straights, 1.05, kRoute}, {arcs_only, 1.2, kRoute}, {with_straights, 1.2, kRoute}};
+  for (const Skeleton& k : {Skeleton{arcs_only, 1.05, 0}, {with_straights, 1.05, 0}, {arcs_only, 1.2, 0}, {with_straights, 1.2, 0},
+                            {arcs_only, 1.05, 1}, {with_straights, 1.05, 1}, {arcs_only, 1.5, 0}, {arcs_only, 1.2, 1},
+                            {arcs_only, 1.05, 2}})
+    skeletons.push_back(k);
+  const double good = kGoodChain * dubins_shortest_path(from, to, rho).length();
+  std::optional<Candidate> best;
+  if (search == ChainSearch::quick) skeletons.resize(kQuickSkeletons);
+  for (const Skeleton& k : skeletons) {
+    if (best && best->length <= good) break;
+    std::optional<std::vector<Knot>> knots;
+    if (k.word_rank == kRoute) {
+      knots = route_knots(route, k.inflation * rho, k.pattern);
+    } else {
+      std::vector<std::pair<double, DubinsWord>> words;
+      for (DubinsWord w : kDubinsWords)
+        if (const auto path = dubins_path(from, to, k.inflation * rho, w)) words.emplace_back(path->length(), w);
+      std::stable_sort(words.begin(), words.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      if (k.word_rank < words.size()) knots = skeleton_knots(from, to, k.inflation * rho, words[k.word_rank].second, k.pattern);
+    }
+    if (!knots) continue;
+    auto chain = fit_chain(*knots, kappa_max());
+    if (!chain) continue;
+    // The estimates' margin below the bounds, widened once when the certificates disagree.
+    for (double margin : {1e-3, 1e-2}) {
+      chain = refine_chain(*chain, kappa_max(), rho, [&](const PHQuintic<double>& s) { return segment_excess(s, margin); },
+                           std::nullopt, {.fits = search == ChainSearch::quick ? kQuickRefineFits : RefineLimits{}.fits});
+      if (auto c = certified_chain(*chain)) {
+        if (!best || c->length < best->length) best = std::move(c);
+        break;
+      }
+    }
+  }
+  return best;
+}
+
+std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double target) const {
+  const double rho = spec_.min_turn_radius;
+  const auto excess = [&](const PHQuintic<double>& s) { return segment_excess(s, 1e-3); };
+  const auto solved = [&](const ChainCandidate& chain) -> std::optional<Candidate> {
+    const auto exact = solve_chain_length(chain, target, kCommonLengthTolerance, kappa_max(), rho, excess);
+    return exact ? certified_chain(*exact) : std::nullopt;
+  };
+  if (c.chain)
+    if (auto done = solved(*c.chain)) return done;
+  // Much longer than the path: a detour through a via pose beside the middle of the chord (on
+  // either side), its offset bisected until the skeleton (Dubins legs of 1.05 rho) is nearly the
+  // target long; then the chain on it is brought to the target.
+  const Pose& from = spec_.start;
+  const Pose& to = spec_.goal;
+  const double dx = to.x - from.x, dy = to.y - from.y, chord = std::max(std::hypot(dx, dy), 1e-300);
+  const double heading = std::atan2(dy, dx), radius = kDetourInflation * rho;
+  const auto route_at = [&](double offset) {
+    const Pose via{0.5 * (from.x + to.x) - offset * dy / chord, 0.5 * (from.y + to.y) + offset * dx / chord, heading};
+    return std::vector<Pose>{from, via, to};
+  };
+  const auto skeleton_length = [&](double offset) {
+    const auto route = route_at(offset);
+    return dubins_shortest_path(route[0], route[1], radius).length() + dubins_shortest_path(route[1], route[2], radius).length();
+  };
+  const double wanted = (1 - kDetourShortfall) * target;
+  for (double side : {1.0, -1.0}) {
+    double lo = 0, hi = target;  // a detour of the target's size is longer than the target
+    if (skeleton_length(side * hi) < wanted) continue;
+    for (int k = 0; k < 50 && hi - lo > 1e-6 * rho; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (skeleton_length(side * mid) < wanted ? lo : hi) = mid;
+    }
+    const auto knots = route_knots(route_at(side * hi), radius);
+    if (!knots) continue;
+    const auto chain = fit_chain(*knots, kappa_max());
+    if (!chain) continue;
+    if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
+  }
+  return std::nullopt;
 }
 
 UavReport UavProblem::certify(const Candidate& c, const std::vector<std::string>& zone_ids, bool with_paper_test) const {
   UavReport u;
   u.id = spec_.id;
-  u.c0 = c.c0;
-  u.c5 = c.c5;
-  u.curve = c.curve;
-  u.curvature = certify_curvature(c.curve, kappa_max());
-  u.clearance = certify_clearance_indexed(c.curve, zones_, spec_.safety_margin);
-  if (u.clearance->nearest_zone >= 0) u.nearest_zone_id = zone_ids[u.clearance->nearest_zone];
-  u.end_error = end_point_error(c.curve, {spec_.goal.x, spec_.goal.y});
+  const std::span<const PHQuintic<double>> path = c.segments();
+  u.segments.assign(path.begin(), path.end());
+  if (!c.chain) {
+    u.c0 = c.c0;
+    u.c5 = c.c5;
+  }
+  const ChainCurvature curvature = certify_chain_curvature(path, kappa_max());
+  std::vector<ClearanceCertificate> clearance;
+  for (const auto& segment : path) clearance.push_back(certify_clearance_indexed(segment, zones_, spec_.safety_margin));
+  const auto zone_id = [&](const ClearanceCertificate& z) {
+    return z.nearest_zone >= 0 ? std::optional(zone_ids[z.nearest_zone]) : std::nullopt;
+  };
+  u.curvature = curvature.path;
+  u.clearance = combine_clearance(clearance);
+  u.nearest_zone_id = zone_id(*u.clearance);
+  if (path.size() > 1)
+    for (std::size_t k = 0; k < path.size(); ++k) u.segment_certificates.push_back({curvature.segments[k], clearance[k], zone_id(clearance[k])});
+  u.end_error = end_point_error(path.back(), {spec_.goal.x, spec_.goal.y});
   u.dubins_length = dubins_shortest_path(spec_.start, spec_.goal, spec_.min_turn_radius).length();
   if (with_paper_test) {
     PaperOffsetReport p;

@@ -1,13 +1,17 @@
 // One UAV's planning problem: its poses, bounds and the zones near it. Paths are the seed
 // paper's family, the least-bending-energy PH quintic through the two poses with end speeds
-// c0, c5; the planner's modes search (c0, c5) and call the certified decisions here.
+// c0, c5, which the planner's modes search; and, in optimal mode, chains of G2 Hermite PH
+// quintics (chain_path.h). Both are decided by the certified decisions here.
 #pragma once
 
+#include "chain_path.h"
 #include "report.h"
 #include "scenario.h"
 #include "zone_index.h"
 
+#include <memory>
 #include <optional>
+#include <span>
 
 namespace phplan {
 
@@ -16,6 +20,12 @@ struct Candidate {
   int branch = 0;  // the Hermite branch (hermite.h) the curve is
   PHQuintic<double> curve;
   double length = 0;  // the exact rational length, rounded to nearest
+  // A multi-segment path instead of the single quintic (c0, c5, branch and curve then unused);
+  // shared, since searches copy candidates freely.
+  std::shared_ptr<const ChainCandidate> chain;
+  std::span<const PHQuintic<double>> segments() const {
+    return chain ? std::span<const PHQuintic<double>>(chain->segments) : std::span(&curve, 1);
+  }
 };
 
 class UavProblem {
@@ -38,19 +48,38 @@ class UavProblem {
   // the least-energy choice may jump from one branch to another.
   std::optional<Candidate> build_on_branch(double c0, double c5, int branch) const;
 
-  // Certified decisions, each proven for every t in [0, 1].
+  // Certified decisions, each proven for every t in [0, 1] of every segment; a chain's joints
+  // are G2 within report.md's tolerances too (check_joints).
   bool curvature_holds(const Candidate& c) const;
   bool clearance_holds(const Candidate& c) const;
   bool feasible(const Candidate& c) const { return curvature_holds(c) && clearance_holds(c); }
   // A lower bound of the signed clearance, capped at the safety margin plus one (only zones that
   // can come nearer count) and accurate to 1e-3: a search objective, not a certificate.
   double clearance_estimate(const Candidate& c) const;
+  double clearance_estimate(const PHQuintic<double>& curve) const;
+
+  // The shortest certified-feasible chain found from skeletons of this UAV's poses
+  // (docs/planner.md, "Chains"): `full` tries the skeletons on a route around the zones (when
+  // they block the straight line) and every Dubins skeleton, `quick` the first two Dubins
+  // skeletons with shorter refinements (to see whether a chain beats a feasible single quintic
+  // close to the Dubins bound); nullopt when none is found.
+  enum class ChainSearch { quick, full };
+  std::optional<Candidate> shortest_chain(ChainSearch search = ChainSearch::full) const;
+  // A certified-feasible chain of length `target` (kCommonLengthTolerance): `c`'s chain solved to
+  // it when `c` is a chain and that works, else a chain on a detour skeleton of about that
+  // length (docs/planner.md, "Chains", step 4).
+  std::optional<Candidate> chain_of_length(const Candidate& c, double target) const;
 
   // The report entry: certificates with their 1e-9 enclosures, end error, the Dubins length;
   // the paper's offset test too when asked. status/reason are the caller's.
   UavReport certify(const Candidate& c, const std::vector<std::string>& zone_ids, bool with_paper_test) const;
 
  private:
+  // How far a chain segment is from the bounds (curvature estimate, clearance estimate): the
+  // chain refinement's constraint, with a relative margin below the bounds.
+  double segment_excess(const PHQuintic<double>& segment, double margin) const;
+  std::optional<Candidate> certified_chain(ChainCandidate chain) const;
+
   UavSpec spec_;
   const ZoneIndex& zones_;
   std::string json_path_;

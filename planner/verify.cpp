@@ -38,14 +38,15 @@ Verification verify_report(const Scenario& scenario, const PlanReport& report) {
     v.uav.id = spec.id;
     v.uav.c0 = found->c0;
     v.uav.c5 = found->c5;
-    v.uav.curve = found->curve;
-    const PHQuintic<double>& c = v.uav.curve;
+    v.uav.segments = found->segments;
+    const std::vector<PHQuintic<double>>& path = v.uav.segments;
     const Complex<double> start{spec.start.x, spec.start.y}, goal{spec.goal.x, spec.goal.y};
-    v.start_error = std::hypot(c.start().re - start.re, c.start().im - start.im);  // both binary64
-    v.uav.end_error = end_point_error(c, goal);
-    const auto w = c.preimage();
-    v.start_heading_error = heading_error(w[0] * w[0], spec.start.heading);
-    v.goal_heading_error = heading_error(w[2] * w[2], spec.goal.heading);
+    const PHQuintic<double>& first = path.front();
+    const PHQuintic<double>& last = path.back();
+    v.start_error = std::hypot(first.start().re - start.re, first.start().im - start.im);  // both binary64
+    v.uav.end_error = end_point_error(last, goal);
+    v.start_heading_error = heading_error(first.preimage()[0] * first.preimage()[0], spec.start.heading);
+    v.goal_heading_error = heading_error(last.preimage()[2] * last.preimage()[2], spec.goal.heading);
     const double scale = std::max({1.0, std::abs(goal.re), std::abs(goal.im), std::abs(start.re), std::abs(start.im)});
     v.pose_ok = v.start_error == 0 && *v.uav.end_error <= kPoseTolerance * scale &&
                 v.start_heading_error <= kPoseTolerance && v.goal_heading_error <= kPoseTolerance;
@@ -54,17 +55,42 @@ Verification verify_report(const Scenario& scenario, const PlanReport& report) {
                              fmt(*v.uav.end_error) + ", heading errors " + fmt(v.start_heading_error) + ", " +
                              fmt(v.goal_heading_error) + " rad)");
 
-    v.uav.curvature = certify_curvature(c, 1.0 / spec.min_turn_radius);
+    const double kappa_max = 1.0 / spec.min_turn_radius;
+    v.joints = check_joints(path, kappa_max);
+    for (const JointCheck& j : v.joints) {
+      if (j.ok()) continue;
+      std::string what;
+      const auto add = [&](bool ok, const std::string& text) {
+        if (!ok) what += (what.empty() ? "" : ", ") + text;
+      };
+      add(j.position_ok, "position gap " + fmt(j.position_gap));
+      add(j.tangent_ok, "tangent angle " + fmt(j.tangent_angle) + " rad");
+      add(j.curvature_ok, "curvature gap " + fmt(j.curvature_gap) + " (at most " + fmt(kJointCurvatureTolerance * kappa_max) + ")");
+      out.failures.push_back(spec.id + ": joint " + std::to_string(j.joint) + " (segments[" + std::to_string(j.joint) +
+                             "] -> segments[" + std::to_string(j.joint + 1) + "]) is not G2: " + what);
+    }
+
+    const ChainCurvature curvature = certify_chain_curvature(path, kappa_max);
+    const ChainClearance clearance = certify_chain_clearance(path, scenario.zones, spec.safety_margin);
+    const auto zone_id = [&](const ClearanceCertificate& c) {
+      return c.nearest_zone >= 0 ? std::optional(scenario.zone_ids[c.nearest_zone]) : std::nullopt;
+    };
+    v.uav.curvature = curvature.path;
+    v.uav.clearance = clearance.path;
+    v.uav.nearest_zone_id = zone_id(clearance.path);
+    if (path.size() > 1)
+      for (std::size_t k = 0; k < path.size(); ++k)
+        v.uav.segment_certificates.push_back({curvature.segments[k], clearance.segments[k], zone_id(clearance.segments[k])});
+    const std::string where = v.uav.curvature->segment ? " in segments[" + std::to_string(*v.uav.curvature->segment) + "]" : "";
     if (!v.uav.curvature->certified)
       out.failures.push_back(spec.id + ": curvature bound 1/" + fmt(spec.min_turn_radius) + " not certified (max |kappa| in [" +
-                             fmt(v.uav.curvature->lower) + ", " + fmt(v.uav.curvature->upper) + "])");
-    v.uav.clearance = certify_clearance(c, scenario.zones, spec.safety_margin);
-    if (v.uav.clearance->nearest_zone >= 0) v.uav.nearest_zone_id = scenario.zone_ids[v.uav.clearance->nearest_zone];
+                             fmt(v.uav.curvature->lower) + ", " + fmt(v.uav.curvature->upper) + "]" + where + ")");
     if (!v.uav.clearance->certified)
       out.failures.push_back(spec.id + ": clearance " + fmt(spec.safety_margin) + " not certified (min clearance in [" +
                              fmt(v.uav.clearance->lower) + ", " + fmt(v.uav.clearance->upper) + "]" +
-                             (v.uav.nearest_zone_id ? ", zone " + *v.uav.nearest_zone_id : std::string()) + ")");
-    const double length = c.arc_length();
+                             (v.uav.nearest_zone_id ? ", zone " + *v.uav.nearest_zone_id : std::string()) +
+                             (v.uav.clearance->segment ? ", segments[" + std::to_string(*v.uav.clearance->segment) + "]" : "") + ")");
+    const double length = round_to_nearest(chain_length(path));
     lmin = std::min(lmin, length);
     lmax = std::max(lmax, length);
     out.uavs.push_back(std::move(v));
@@ -76,7 +102,7 @@ Verification verify_report(const Scenario& scenario, const PlanReport& report) {
   if (scenario.separation > 0)
     for (std::size_t i = 0; i < out.uavs.size(); ++i)
       for (std::size_t j = i + 1; j < out.uavs.size(); ++j) {
-        const SeparationCertificate s = certify_separation(out.uavs[i].uav.curve, out.uavs[j].uav.curve, scenario.separation);
+        const SeparationCertificate s = certify_separation(std::span(out.uavs[i].uav.segments), std::span(out.uavs[j].uav.segments), scenario.separation);
         out.pairs.push_back({out.uavs[i].uav.id, out.uavs[j].uav.id});
         out.separations.push_back(s);
         if (!s.certified)

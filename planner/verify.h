@@ -1,7 +1,10 @@
 // `phplan verify`: re-derive every claim of a plan report from the exact curves it names
-// (start + preimage only; the report's own numbers are never trusted) against a scenario.
+// (start + preimage only, per segment for a multi-segment path; the report's own numbers are
+// never trusted) against a scenario: poses, G2 joints, curvature, clearance, equal lengths,
+// separation along whole paths.
 #pragma once
 
+#include "ph_chain.h"
 #include "report.h"
 #include "scenario.h"
 
@@ -11,7 +14,8 @@
 namespace phplan {
 
 struct VerifiedUav {
-  UavReport uav;              // the rebuilt curve with freshly computed certificates
+  UavReport uav;              // the rebuilt path with freshly computed certificates (per segment too)
+  std::vector<JointCheck> joints;  // one per joint of a multi-segment path
   double start_error = 0;     // |r(0) - start|, exact
   double start_heading_error = 0, goal_heading_error = 0;  // radians
   bool pose_ok = false;       // start, goal and headings met within kPoseTolerance

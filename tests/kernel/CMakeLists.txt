@@ -6,4 +6,5 @@ phplan_test(kernel_tests
   real_roots_test.cpp
   certificates_test.cpp
   dubins_test.cpp
+  ph_chain_test.cpp
   LIBS phplan_kernel)

@@ -84,3 +84,40 @@ TEST(Hermite, DegenerateInputIsAClearError) {
   EXPECT_THROW(pose_hermite({0, 0, 0}, {1, 1, 0}, 1, -2), std::invalid_argument);
   EXPECT_THROW(pose_hermite({0, 0, 0}, {1, 1, nan}, 1, 1), std::invalid_argument);
 }
+
+// G2 Hermite: the end curvatures of a known quintic (exact, from 4 Im(conj(w0) w1) / |w0|^4 and
+// -4 Im(conj(w2) w1) / |w2|^4 in rationals) are met, and from a start near its speeds Newton
+// finds that quintic again, but for the few where it reaches another of the finitely many
+// solutions.
+TEST(G2Hermite, RecoversAQuinticFromItsPosesAndEndCurvatures) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0, 1);
+  int solved = 0, recovered = 0;
+  for (int i = 0; i < 100; ++i) {
+    const Pose from{0, 0, 2 * M_PI * u(rng)}, to{10 + 20 * u(rng), 20 * (u(rng) - 0.5), 2 * M_PI * u(rng)};
+    const double c0 = 5 + 20 * u(rng), c5 = 5 + 20 * u(rng);
+    const HermiteBranches b = hermite_branches(pose_hermite(from, to, c0, c5));
+    const PHQuintic<double>& known = b.curves[b.chosen];
+    const auto q = known.convert<Rational>();
+    const auto& w = q.preimage();
+    const Rational n0 = norm2(w[0]), n2 = norm2(w[2]);
+    const double kappa0 = round_to_nearest(Rational(4 * cross(w[0], w[1]) / (n0 * n0)));
+    const double kappa5 = round_to_nearest(Rational(-4 * cross(w[2], w[1]) / (n2 * n2)));
+    const auto g2 = g2_hermite(from, kappa0, to, kappa5, c0 * 1.05, c5 * 0.95, b.chosen);
+    if (!g2) continue;
+    ++solved;
+    const double distance = std::hypot(to.x, to.y);
+    EXPECT_LE(std::abs(g2->curve.convert<Rational>().curvature(Rational(0)).get_d() - kappa0), 1e-12 / distance);
+    EXPECT_LE(std::abs(g2->curve.convert<Rational>().curvature(Rational(1)).get_d() - kappa5), 1e-12 / distance);
+    if (std::abs(g2->c0 - c0) <= 1e-9 * c0 && std::abs(g2->c5 - c5) <= 1e-9 * c5) ++recovered;
+    EXPECT_LE(end_point_error(g2->curve, {to.x, to.y}), 1e-12 * distance);
+  }
+  EXPECT_GE(solved, 95);
+  EXPECT_GE(recovered, 90);
+}
+
+TEST(G2Hermite, NoSolutionIsReportedNotInvented) {
+  // Equal headings, a lateral offset, zero curvature at both ends: Newton runs off towards the
+  // straight-line limit (speeds -> infinity) on every branch; nothing is returned.
+  for (int k = 0; k < 4; ++k) EXPECT_FALSE(g2_hermite({0, 0, 0}, 0, {20, 6, 0}, 0, 10, 10, k)) << k;
+}

@@ -581,6 +581,57 @@ Extremum min_separation(const OracleCurve& a, const OracleCurve& b) {
       [&](const Mp& s) { return separation_at(a, b, min(max(s, Mp(0)), lmin)); });
 }
 
+Mp chain_length(const std::vector<OracleCurve>& chain) {
+  Mp sum(0);
+  for (const OracleCurve& c : chain) sum += c.arc_length();
+  return sum;
+}
+MpC chain_point_at(const std::vector<OracleCurve>& chain, const Mp& s) {
+  Mp start(0);
+  for (std::size_t k = 0; k < chain.size(); ++k) {
+    const Mp end = start + chain[k].arc_length();
+    if (s < end || k + 1 == chain.size()) {
+      const Mp local = min(max(s - start, Mp(0)), chain[k].arc_length());
+      const double ld = local.to_double();
+      return chain[k].point(chain[k].parameter_at_arc_length(local, chain[k].parameter_at_arc_length_d(ld)));
+    }
+    start = end;
+  }
+  return chain.back().point(Mp(1));
+}
+Mp chain_separation_at(const std::vector<OracleCurve>& a, const std::vector<OracleCurve>& b, const Mp& s) {
+  return cabs(chain_point_at(a, s) - chain_point_at(b, s));
+}
+Extremum min_chain_separation(const std::vector<OracleCurve>& a, const std::vector<OracleCurve>& b) {
+  const Mp lmin = min(chain_length(a), chain_length(b));
+  const double ld = lmin.to_double();
+  // Dense in s, with every joint of either chain on the grid (the distance may have a kink there).
+  std::vector<double> grid;
+  const int n = 4096;
+  for (int i = 0; i <= n; ++i) grid.push_back(ld * i / n);
+  for (const auto* chain : {&a, &b}) {
+    Mp joint(0);
+    for (const OracleCurve& c : *chain) {
+      joint += c.arc_length();
+      if (joint < lmin) grid.push_back(joint.to_double());
+    }
+  }
+  std::sort(grid.begin(), grid.end());
+  const auto at_d = [&](const std::vector<OracleCurve>& chain, double s) {
+    double start = 0;
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      const double len = chain[k].length_d();
+      if (s < start + len || k + 1 == chain.size())
+        return chain[k].point_d(chain[k].parameter_at_arc_length_d(std::clamp(s - start, 0.0, len)));
+      start += len;
+    }
+    return chain.back().point_d(1);
+  };
+  return minimize_on_grid(
+      grid, [&](double s) { return std::abs(at_d(a, s) - at_d(b, s)); },
+      [&](const Mp& s) { return chain_separation_at(a, b, min(max(s, Mp(0)), lmin)); });
+}
+
 std::string describe_zone(const Zone& z) {
   std::ostringstream os;
   char buf[200];

@@ -229,6 +229,13 @@ Mp offset_boundary_distance_at(const OracleCurve& c, const Zone& z, double d, in
 // ---- separation --------------------------------------------------------------------------
 Mp separation_at(const OracleCurve& a, const OracleCurve& b, const Mp& s);
 Extremum min_separation(const OracleCurve& a, const OracleCurve& b);
+// Paths flown as chains of curves, one after the other: at time s a chain is on the curve k
+// with S_k <= s < S_k+1 (S_k the exact sum of the lengths before it), at local arc length
+// s - S_k.
+MpC chain_point_at(const std::vector<OracleCurve>& chain, const Mp& s);
+Mp chain_length(const std::vector<OracleCurve>& chain);
+Mp chain_separation_at(const std::vector<OracleCurve>& a, const std::vector<OracleCurve>& b, const Mp& s);
+Extremum min_chain_separation(const std::vector<OracleCurve>& a, const std::vector<OracleCurve>& b);
 
 // ---- generic 1-D minimiser ----------------------------------------------------------------
 // Minimises f over the sorted grid's span: samples fd (binary64) on the grid, then refines in

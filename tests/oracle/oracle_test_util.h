@@ -89,6 +89,13 @@ inline std::string fmt(double x) {
   std::snprintf(b, sizeof b, "%.17g", x);
   return b;
 }
+inline std::string case_tag(std::uint64_t seed, int i) {
+  std::ostringstream os;
+  os << "seed=0x" << std::hex << seed << std::dec << " index=" << i;
+  return os.str();
+}
+// A value that can be used as the bound, rounded to binary64 (from the oracle value times a factor).
+inline double scaled(const Mp& v, double f) { return (v * Mp(f)).to_double(); }
 inline std::string fmtc(const Complex<double>& z) { return "(" + fmt(z.re) + ", " + fmt(z.im) + ")"; }
 inline std::string describe(const PHQuintic<double>& c) { return OracleCurve(c).describe(); }
 inline std::string describe_zones(std::span<const Zone> zones) {

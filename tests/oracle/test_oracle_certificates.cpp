@@ -42,11 +42,6 @@ std::string hexd(double x) {
   std::snprintf(b, sizeof b, "%.17g [%a]", x, x);
   return b;
 }
-std::string case_tag(std::uint64_t seed, int i) {
-  std::ostringstream os;
-  os << "seed=0x" << std::hex << seed << std::dec << " index=" << i;
-  return os.str();
-}
 std::string opt(const std::optional<double>& x) { return x ? hexd(*x) : std::string("none"); }
 
 template <class R>
@@ -58,8 +53,6 @@ std::string guard_kind(const Guarded<R>& g) {
   }
 }
 
-// A value that can be used as the bound, rounded to binary64 (from the oracle value times a factor).
-double scaled(const Mp& v, double f) { return (v * Mp(f)).to_double(); }
 
 // ---- curvature -----------------------------------------------------------------------------
 void check_curvature(FailureLog& log, const std::string& tag, const PHQuintic<double>& c,

@@ -21,6 +21,9 @@ phplan_cli_test(hermite_degenerate 2 "p5: equals p0" hermite --p0 1,1 --p5 1,1 -
 phplan_cli_test(verify_foreign_ok 0 "all claims hold" verify ${data}/gentle-scenario.json ${data}/gentle-report-foreign.json)
 phplan_cli_test(verify_claim_fails_json 1 "\"certified\": false" verify ${data}/tight-scenario.json ${data}/gentle-report-foreign.json --json)
 phplan_cli_test(verify_unknown_key 2 "uavs\\[0\\]\\.goal\\.heading_dg: unknown key" verify ${data}/typo-scenario.json ${data}/gentle-report-foreign.json)
+phplan_cli_test(verify_foreign_chain_ok 0 "all claims hold" verify ${data}/reversal-scenario.json ${data}/reversal-chain-foreign.json)
+phplan_cli_test(verify_chain_broken_joint 1 "joint 1 \\(segments\\[1\\] -> segments\\[2\\]\\) is not G2: curvature gap"
+                verify ${data}/reversal-scenario.json ${data}/reversal-chain-broken.json)
 phplan_cli_test(verify_missing_file 2 "no-such-report\\.json" verify ${data}/gentle-scenario.json ${data}/no-such-report.json)
 
 # `phplan plan` end to end: what it leaves in the output directory for each outcome.
@@ -35,7 +38,7 @@ endfunction()
 phplan_plan_test(default_optimal 0 VERIFY FILES report.json scenario.json UAV1.csv UAV2.csv OUTPUT "solved, common length")
 phplan_plan_test(default_paper 0 VERIFY ARGS --mode paper --quiet FILES report.json scenario.json UAV1.csv UAV2.csv)
 phplan_plan_test(sample 0 VERIFY ARGS ${data}/two-uav-sample.json --quiet FILES report.json UAV1.csv UAV2.csv)
-phplan_plan_test(infeasible 1 ARGS ${data}/tight-scenario.json FILES report.json scenario.json OUTPUT "infeasible")
+phplan_plan_test(infeasible 1 ARGS ${data}/boxed-scenario.json FILES report.json scenario.json OUTPUT "infeasible")
 phplan_plan_test(bad_scenario 2 NOTHING ARGS ${data}/typo-scenario.json OUTPUT "uavs\\[0\\]\\.goal\\.heading_dg: unknown key")
 phplan_plan_test(missing_scenario 2 NOTHING ARGS ${data}/no-such-scenario.json OUTPUT "no-such-scenario\\.json")
 phplan_plan_test(bad_mode 2 NOTHING ARGS --mode best)

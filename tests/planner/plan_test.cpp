@@ -2,11 +2,15 @@
 // optimal mode beats the paper's common length, every solved plan is certified and verifies,
 // and the planner's accelerations (zone index, separation broad phase) decide as the plain
 // certificates do.
+#include "chain_fixtures.h"
 #include "fleet_separation.h"
+#include "chain_path.h"
 #include "hermite.h"
 #include "measures.h"
+#include "ph_chain.h"
 #include "plan.h"
 #include "trajectory.h"
+#include "uav_problem.h"
 #include "verify.h"
 #include "zone_index.h"
 
@@ -45,7 +49,7 @@ void expect_solved_and_verified(const Scenario& scenario, const PlanReport& r) {
   for (const UavReport& u : r.uavs) {
     EXPECT_TRUE(u.curvature->certified) << u.id;
     EXPECT_TRUE(u.clearance->certified) << u.id;
-    const Rational length = u.curve.convert<Rational>().arc_length();
+    const Rational length = chain_length(u.segments);
     EXPECT_LE(std::abs(Rational((length - Rational(*r.common_length)) / Rational(*r.common_length)).get_d()),
               kCommonLengthTolerance)
         << u.id;
@@ -83,15 +87,15 @@ TEST(PaperScenario, StagesShowWhatThePapersFiguresShow) {
   EXPECT_GT(c2.lower, 0);
   EXPECT_LT(c2.upper, c2.required);
   // Fig. 7: UAV1 is the longer; Fig. 8: equal lengths, the longer one's.
-  const double l1 = stage_uav(r, "safety", "UAV1").curve.arc_length();
-  const double l2 = stage_uav(r, "safety", "UAV2").curve.arc_length();
+  const double l1 = stage_uav(r, "safety", "UAV1").segments.front().arc_length();
+  const double l2 = stage_uav(r, "safety", "UAV2").segments.front().arc_length();
   EXPECT_GT(l1, l2);
   EXPECT_NEAR(*r.common_length, l1, 1e-9 * l1);
   // The paper's lengths are 35.96/35.92 -> 40.69/37.13 -> 42.57/41.12 -> 42.57: the same range.
   for (const StageReport& s : r.stages)
     for (const UavReport& u : s.uavs) {
-      EXPECT_GT(u.curve.arc_length(), 33) << s.name << " " << u.id;
-      EXPECT_LT(u.curve.arc_length(), 45) << s.name << " " << u.id;
+      EXPECT_GT(u.segments.front().arc_length(), 33) << s.name << " " << u.id;
+      EXPECT_LT(u.segments.front().arc_length(), 45) << s.name << " " << u.id;
     }
   expect_solved_and_verified(paper_scenario(), r);
 }
@@ -111,7 +115,7 @@ TEST(PaperScenario, OptimalModeIsShorterThanThePaperPipeline) {
   EXPECT_LT(*opt.common_length, *paper_plan().common_length);
   for (const UavReport& u : opt.uavs) {
     ASSERT_TRUE(u.dubins_length);
-    EXPECT_GE(u.curve.arc_length(), *u.dubins_length);  // Dubins is a lower bound
+    EXPECT_GE(u.segments.front().arc_length(), *u.dubins_length);  // Dubins is a lower bound
   }
 }
 
@@ -138,7 +142,7 @@ TEST(Planner, SampleScenarioBothModes) {
   const PlanReport paper = plan_scenario(s, {PlanMode::paper, {}});
   expect_solved_and_verified(s, paper);
   double reference = 0;
-  for (const UavReport& u : paper.stages[2].uavs) reference = std::max(reference, u.curve.arc_length());
+  for (const UavReport& u : paper.stages[2].uavs) reference = std::max(reference, u.segments.front().arc_length());
   EXPECT_GT(*paper.common_length, reference);
 }
 
@@ -158,24 +162,109 @@ TEST(Planner, CoordinatesOf1e12NeitherHangNorChangeThePlan) {
   EXPECT_NEAR(*r.common_length, *optimal_plan().common_length, 1e-6 * *r.common_length);
 }
 
-TEST(Planner, UavThatNoQuinticCanServeIsInfeasibleWithTheReason) {
-  // A full reversal within 4 units under rho = 30: no path of this family (or any) fits.
-  const Scenario s = parse_scenario(nlohmann::json::parse(R"({"name": "tight", "defaults": {"min_turn_radius": 30, "safety_margin": 0},
-    "uavs": [{"id": "A", "start": {"x": 0, "y": 0, "heading_deg": 0}, "goal": {"x": 0, "y": 4, "heading_deg": 180}}]})"));
-  const PlanReport r = plan_scenario(s, {PlanMode::optimal, {}});
+TEST(Planner, UavThatNoPathCanServeIsInfeasibleWithTheReason) {
+  // The goal is boxed in by four zones whose gaps (0.4) are narrower than twice the margin:
+  // no path can reach it with clearance 0.5.
+  const PlanReport r = plan_scenario(load_scenario(std::string(PHPLAN_TEST_DATA) + "/boxed-scenario.json"), {PlanMode::optimal, {}});
   EXPECT_EQ(r.status, "infeasible");
   ASSERT_TRUE(r.reason);
   EXPECT_NE(r.reason->find("A:"), std::string::npos);
-  EXPECT_NE(r.reason->find("curvature"), std::string::npos);
+  EXPECT_NE(r.reason->find("clearance"), std::string::npos);
   ASSERT_EQ(r.uavs.size(), 1u);
   EXPECT_EQ(r.uavs[0].status, "infeasible");
   EXPECT_FALSE(r.common_length);
 }
 
+TEST(Planner, ReversalNoQuinticCanServePlansAsAChain) {
+  // A full reversal within 4 units under rho = 30: no single PH quintic meets the bound (its
+  // (c0, c5) map has no feasible point), a chain on the Dubins skeleton does.
+  const Scenario s = parse_scenario(nlohmann::json::parse(R"({"name": "tight", "defaults": {"min_turn_radius": 30, "safety_margin": 0},
+    "uavs": [{"id": "A", "start": {"x": 0, "y": 0, "heading_deg": 0}, "goal": {"x": 0, "y": 4, "heading_deg": 180}}]})"));
+  const PlanReport r = plan_scenario(s, {PlanMode::optimal, {}});
+  ASSERT_EQ(r.status, "solved") << r.reason.value_or("");
+  const UavReport& u = r.uavs[0];
+  EXPECT_EQ(u.search->feasible_points, 0);
+  EXPECT_GT(u.segments.size(), 1u);
+  EXPECT_EQ(u.segment_certificates.size(), u.segments.size());
+  const Verification v = verify_report(s, r);
+  EXPECT_TRUE(v.ok()) << (v.failures.empty() ? "" : v.failures[0]);
+  // Dubins is a lower bound; the chain stays within 10 % of it.
+  const double length = round_to_nearest(chain_length(u.segments));
+  EXPECT_GE(length, *u.dubins_length);
+  EXPECT_LE(length, 1.1 * *u.dubins_length);
+}
+
+// A known G2 chain around a bump: a chain through a via pose above the middle of the straight
+// line from start to goal (chain_path.h: knots on the Dubins legs, refined under the curvature
+// bound alone); a disc is then planted across that straight line, as large as keeps the chain
+// margin + slack away. So a solution exists, and no path near the line does.
+struct PlantedAcross {
+  Scenario scenario;
+  std::vector<PHQuintic<double>> known;
+};
+
+std::optional<PlantedAcross> plant_zone_across(unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  const double rho = 3, margin = 1, slack = 0.2;
+  const double distance = 30 + 20 * u(rng), height = 6 + 4 * u(rng), heading = 0.6 * (u(rng) - 0.5);
+  const std::vector<Pose> route{{0, 0, heading}, {distance / 2, height, 0}, {distance, 0, -heading}};
+  const auto knots = route_knots(route, 1.2 * rho);
+  const auto fitted = knots ? fit_chain(*knots, 1 / rho) : std::nullopt;
+  if (!fitted) return std::nullopt;
+  const auto bending = [&](const PHQuintic<double>& s) {
+    return std::max(0.0, max_abs_curvature_estimate(s, nullptr, 0, 1, 64) * rho - (1 - 1e-3));
+  };
+  PlantedAcross p;
+  p.known = refine_chain(*fitted, 1 / rho, rho, bending).segments;
+  if (!certify_chain_curvature(p.known, 1 / rho).path.certified) return std::nullopt;
+  // The disc: centred below the line, its radius the chain's clearance from the centre less
+  // margin + slack (a point zone's clearance is the distance to the centre).
+  const Complex<double> centre{distance / 2, -2 - 2 * u(rng)};
+  const std::vector<Zone> point{DiscZone{centre, 0}};
+  const double radius = certify_chain_clearance(p.known, point, 0).path.lower - margin - slack;
+  if (!(radius > -centre.im + 1)) return std::nullopt;  // must cross the line by at least 1
+  p.scenario.name = "zone-across";
+  UavSpec spec;
+  spec.id = "A";
+  spec.start = route.front();
+  spec.goal = route.back();
+  spec.min_turn_radius = rho;
+  spec.safety_margin = margin;
+  p.scenario.uavs.push_back(spec);
+  p.scenario.zones.push_back(DiscZone{centre, radius});
+  p.scenario.zone_ids.push_back("Z");
+  return p;
+}
+
+TEST(Planner, ZoneAcrossTheLinePlansWithinTwoPercentOfAKnownChain) {
+  int planted = 0;
+  for (unsigned seed = 1; planted < 6 && seed < 40; ++seed) {
+    const auto p = plant_zone_across(seed);
+    if (!p) continue;
+    ++planted;
+    // The known chain meets every constraint.
+    const ZoneIndex index(p->scenario.zones);
+    const UavProblem problem(p->scenario.uavs[0], index, "uavs[0]");
+    Candidate known;
+    known.chain = std::make_shared<const ChainCandidate>(ChainCandidate{{}, {}, p->known, round_to_nearest(chain_length(p->known))});
+    known.length = known.chain->length;
+    ASSERT_TRUE(problem.feasible(known)) << seed;
+
+    const PlanReport r = plan_scenario(p->scenario, {PlanMode::optimal, {}});
+    ASSERT_EQ(r.status, "solved") << "seed " << seed << ": " << r.reason.value_or("");
+    EXPECT_LE(*r.common_length, 1.02 * known.length) << "seed " << seed;
+    EXPECT_GT(r.uavs[0].segments.size(), 1u) << "seed " << seed;
+    const Verification v = verify_report(p->scenario, r);
+    EXPECT_TRUE(v.ok()) << "seed " << seed << ": " << (v.failures.empty() ? "" : v.failures[0]);
+  }
+  EXPECT_EQ(planted, 6);
+}
+
 TEST(Trajectory, RowsFollowTheCurveFromStartPoseToGoalPose) {
   const PHQuintic<double> c = hermite_least_energy(pose_hermite({1, 2, 0.3}, {25, 14, -1.2}, 20, 30));
   const double length = c.convert<Rational>().arc_length().get_d(), speed = 2.5, dt = 0.2;
-  std::istringstream csv(trajectory_csv(c, speed, dt));
+  std::istringstream csv(trajectory_csv(std::span(&c, 1), speed, dt));
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, "time,s,x,y,heading_deg,curvature");
@@ -203,6 +292,28 @@ TEST(Trajectory, RowsFollowTheCurveFromStartPoseToGoalPose) {
     EXPECT_NEAR(c.convert<Rational>().arc_length(Rational(t)).get_d(), rows[k][1], 1e-12 * length);
     EXPECT_NEAR(rows[k][5], c.curvature(t), 1e-12);
   }
+}
+
+TEST(Trajectory, RunsAlongAChainAsAlongItsCurve) {
+  // The quarters of a curve are the same exact curve: the chain's rows are the curve's rows.
+  const auto [s, c] = fixtures::short_gentle_path(3.0);
+  const auto chain = fixtures::quarters(c);
+  const std::string single = trajectory_csv(std::span(&c, 1), 1.5, 0.05), joined = trajectory_csv(chain, 1.5, 0.05);
+  std::istringstream a(single), b(joined);
+  std::string la, lb;
+  int rows = 0;
+  while (std::getline(a, la)) {
+    ASSERT_TRUE(std::getline(b, lb));
+    if (rows++ == 0) { EXPECT_EQ(la, lb); continue; }
+    std::istringstream ra(la), rb(lb);
+    std::string va, vb;
+    for (int col = 0; std::getline(ra, va, ','); ++col) {
+      ASSERT_TRUE(std::getline(rb, vb, ','));
+      EXPECT_NEAR(std::stod(va), std::stod(vb), 1e-12 * 30) << "row " << rows << " column " << col;
+    }
+  }
+  EXPECT_FALSE(std::getline(b, lb));
+  EXPECT_GT(rows, 270);  // length ~21 at 1.5 per second, every 0.05 s
 }
 
 TEST(ZoneIndex, IndexedClearanceEnclosesTheMinimumOverAllZones) {
@@ -241,7 +352,9 @@ TEST(FleetSeparation, BroadPhaseDecidesAsAllPairsDo) {
     paths.push_back(hermite_least_energy(pose_hermite(a, b, d, d)));
   }
   const double required = 3;
-  const FleetSeparation fleet = check_separation(paths, required);
+  std::vector<std::span<const PHQuintic<double>>> spans;
+  for (const auto& p : paths) spans.emplace_back(&p, 1);
+  const FleetSeparation fleet = check_separation(spans, required);
   double least_upper = INFINITY, least_lower = INFINITY;
   std::vector<std::pair<int, int>> failing;
   for (int i = 0; i < 12; ++i)

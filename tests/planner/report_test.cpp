@@ -54,7 +54,7 @@ UavReport make_uav(const std::string& id, double a, double b, double c) {
   u.id = id;
   u.c0 = a;
   u.c5 = b;
-  u.curve = PHQuintic<double>({a, -b}, {b, c}, {c, 0.1}, {-a, 1 / 3.});
+  u.segments = {PHQuintic<double>({a, -b}, {b, c}, {c, 0.1}, {-a, 1 / 3.})};
   CurvatureCertificate k;
   k.certified = true;
   k.lower = 0.1;
@@ -110,7 +110,8 @@ void expect_same_report(const PlanReport& a, const PlanReport& b) {
     ASSERT_EQ(x.c0.has_value(), y.c0.has_value());
     if (x.c0) EXPECT_SAME_DOUBLE(*x.c0, *y.c0);
     if (x.c5) EXPECT_SAME_DOUBLE(*x.c5, *y.c5);
-    expect_same_curve(x.curve, y.curve);
+    ASSERT_EQ(x.segments.size(), y.segments.size());
+    for (std::size_t k = 0; k < x.segments.size(); ++k) expect_same_curve(x.segments[k], y.segments[k]);
     ASSERT_EQ(x.curvature.has_value(), y.curvature.has_value());
     if (x.curvature) {
       EXPECT_SAME_DOUBLE(x.curvature->lower, y.curvature->lower);
@@ -212,11 +213,11 @@ TEST(Report, SpecShape) {
   EXPECT_EQ(u["id"], "UAV1");
   EXPECT_EQ(u["start"], json::array({0.1, -1 / 3.}));
   EXPECT_EQ(u["preimage"]["w1"], json::array({5e-324, 0.1}));
-  const auto cps = r.uavs[0].curve.control_points();
+  const auto cps = r.uavs[0].segments.front().control_points();
   ASSERT_EQ(u["bezier"].size(), 6u);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(u["bezier"][i], json::array({cps[i].re, cps[i].im}));
   // The exact rational length, rounded to nearest: within half an ulp of it.
-  const Rational exact = r.uavs[0].curve.convert<Rational>().arc_length();
+  const Rational exact = r.uavs[0].segments.front().convert<Rational>().arc_length();
   const double written = u["length"].get<double>();
   EXPECT_LE(abs(Rational(Rational(written) - exact)), abs(Rational(Rational(std::nextafter(written, 0.0)) - exact)));
   EXPECT_LE(abs(Rational(Rational(written) - exact)), abs(Rational(Rational(std::nextafter(written, 1e300)) - exact)));
@@ -242,7 +243,7 @@ TEST(Report, RoundTripIsBitIdentical) {
   expect_same_report(r, parse_report(json::parse(to_ordered_json(r).dump(2))));
   for (double x : kNasty) {
     PlanReport q = make_report();
-    q.uavs[0].curve = PHQuintic<double>({x, x}, {x, -x}, {1, x}, {x, 2});
+    q.uavs[0].segments = {PHQuintic<double>({x, x}, {x, -x}, {1, x}, {x, 2})};
     q.uavs[0].end_error = x;
     q.uavs[0].curvature->upper = x;
     q.common_length = x;
@@ -294,10 +295,10 @@ TEST(Report, ForeignMinimalReportParses) {
   ASSERT_EQ(r.uavs.size(), 1u);
   const UavReport& u = r.uavs[0];
   EXPECT_EQ(u.id, "A");
-  EXPECT_EQ(u.curve.start(), Complex<double>(1, 2));
-  EXPECT_EQ(u.curve.preimage()[1], Complex<double>(1, 0));
+  EXPECT_EQ(u.segments.front().start(), Complex<double>(1, 2));
+  EXPECT_EQ(u.segments.front().preimage()[1], Complex<double>(1, 0));
   // r' = 1: the unit segment from (1, 2) to (2, 2), exactly.
-  EXPECT_TRUE(u.curve.convert<Rational>().end() == Complex<Rational>(Rational(2), Rational(2)));
+  EXPECT_TRUE(u.segments.front().convert<Rational>().end() == Complex<Rational>(Rational(2), Rational(2)));
   EXPECT_FALSE(u.c0 || u.c5 || u.curvature || u.clearance || u.end_error || u.nearest_zone_id);
   EXPECT_TRUE(r.scenario.empty());
   EXPECT_TRUE(r.stages.empty());
@@ -328,7 +329,7 @@ TEST(Report, SpecExampleParses) {
   const PlanReport r = parse_report(doc);
   EXPECT_EQ(r.scenario, "two-uav-sample");
   EXPECT_EQ(*r.common_length, 41.07);
-  EXPECT_EQ(r.uavs[0].curve.preimage()[0], Complex<double>(3.9, 3.9));
+  EXPECT_EQ(r.uavs[0].segments.front().preimage()[0], Complex<double>(3.9, 3.9));
   EXPECT_EQ(*r.uavs[0].c5, 28.9);
   EXPECT_EQ(r.uavs[0].curvature->limit, 0.33333);
   EXPECT_EQ(*r.uavs[0].nearest_zone_id, "Z1");
@@ -336,6 +337,81 @@ TEST(Report, SpecExampleParses) {
   ASSERT_EQ(r.stages.size(), 1u);
   EXPECT_EQ(r.stages[0].name, "initial");
   EXPECT_TRUE(r.stages[0].uavs.empty());
+}
+
+// A three-segment path: written as `segments` (report.md, "Multi-segment paths"), read back
+// bit for bit with its per-segment certificates.
+TEST(Report, MultiSegmentPathRoundTrips) {
+  PlanReport r;
+  r.scenario = "chain";
+  r.status = "solved";
+  UavReport u = make_uav("UAV1", 0.1, 1 / 3., 5e-324);
+  u.segments = {PHQuintic<double>({1, 2}, {1, 0.5}, {1.5, 0}, {1, -0.25}),
+                PHQuintic<double>({3, 4}, {2, -0.5}, {0.1, 1e-300}, {1, 1}),
+                PHQuintic<double>({-5, 0.3}, {0.7, 0}, {1, 2}, {3, 1 / 3.})};
+  u.curvature->segment = 1;
+  u.clearance->segment = 2;
+  for (int k = 0; k < 3; ++k) u.segment_certificates.push_back({u.curvature, u.clearance, "Z" + std::to_string(k)});
+  r.uavs.push_back(u);
+  const json j = to_json(r);
+  const json& uj = j["uavs"][0];
+  EXPECT_FALSE(uj.contains("preimage"));
+  EXPECT_FALSE(uj.contains("bezier"));
+  ASSERT_EQ(uj["segments"].size(), 3u);
+  EXPECT_EQ(uj["start"], json::array({1, 2}));
+  EXPECT_EQ(uj["curvature"]["segment"], 1);
+  Rational sum(0);
+  for (int k = 0; k < 3; ++k) {
+    const json& seg = uj["segments"][k];
+    for (const char* key : {"start", "preimage", "bezier", "length", "curvature", "clearance"}) EXPECT_TRUE(seg.contains(key)) << key;
+    EXPECT_EQ(seg["clearance"]["nearest_zone"], "Z" + std::to_string(k));
+    const Rational length = u.segments[k].convert<Rational>().arc_length();
+    EXPECT_SAME_DOUBLE(seg["length"].get<double>(), round_to_nearest(length));
+    sum += length;
+  }
+  EXPECT_SAME_DOUBLE(uj["length"].get<double>(), round_to_nearest(sum));  // the exact sum, rounded once
+
+  const PlanReport back = parse_report(j);
+  expect_same_report(r, back);
+  const UavReport& b = back.uavs[0];
+  ASSERT_EQ(b.segment_certificates.size(), 3u);
+  EXPECT_EQ(b.curvature->segment, 1);
+  EXPECT_EQ(b.clearance->segment, 2);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(b.segment_certificates[k].nearest_zone_id, "Z" + std::to_string(k));
+    EXPECT_SAME_DOUBLE(b.segment_certificates[k].curvature->upper, u.curvature->upper);
+  }
+  // A one-segment path is written in the single-quintic form.
+  r.uavs[0].segments.resize(1);
+  EXPECT_TRUE(to_json(r)["uavs"][0].contains("preimage"));
+  EXPECT_FALSE(to_json(r)["uavs"][0].contains("segments"));
+}
+
+TEST(Report, ForeignChainNeedsOnlyStartAndPreimagePerSegment) {
+  const PlanReport r = parse_report(json::parse(R"({"uavs": [{"id": "A", "segments": [
+      {"start": [0, 0], "preimage": {"w0": [1, 0], "w1": [1, 0], "w2": [1, 0]}},
+      {"start": [1, 0], "preimage": {"w0": [1, 0], "w1": [1, 0], "w2": [1, 0]}}]}]})"));
+  ASSERT_EQ(r.uavs[0].segments.size(), 2u);
+  EXPECT_EQ(r.uavs[0].segments[1].start(), Complex<double>(1, 0));
+  EXPECT_TRUE(r.uavs[0].segments[0].convert<Rational>().end() == Complex<Rational>(Rational(1), Rational(0)));
+}
+
+TEST(ReportErrors, MultiSegmentShapeErrorsNameThePath) {
+  const auto chain = [](const std::string& extra, const std::string& second) {
+    return json::parse(R"({"uavs": [{"id": "A", )" + extra + R"("segments": [
+        {"start": [0, 0], "preimage": {"w0": [1, 0], "w1": [1, 0], "w2": [1, 0]}}, )" + second + "]}]}");
+  };
+  const std::string good = R"({"start": [1, 0], "preimage": {"w0": [1, 0], "w1": [1, 0], "w2": [1, 0]}})";
+  expect_report_error(chain(R"("preimage": {"w0": [1, 0], "w1": [1, 0], "w2": [1, 0]}, )", good), "uavs[0].segments",
+                      "not both");
+  expect_report_error(chain(R"("start": [0, 1], )", good), "uavs[0].start", "segments[0].start");
+  expect_report_error(chain("", R"({"start": [1, 0], "preimage": {"w0": [1, 0], "w1": [1, "x"], "w2": [1, 0]}})"),
+                      "uavs[0].segments[1].preimage.w1", "[re, im]");
+  expect_report_error(chain("", R"({"preimage": {"w0": [1, 0], "w1": [1, 0], "w2": [1, 0]}})"), "uavs[0].segments[1].start",
+                      "missing");
+  expect_report_error(chain("", R"({"start": [1, 0], "preimage": {"w0": [1, 0], "w1": [1, 0], "w2": [1, 0]}, "w3": 1})"),
+                      "uavs[0].segments[1].w3", "unknown key");
+  expect_report_error(json::parse(R"({"uavs": [{"id": "A", "segments": []}]})"), "uavs[0].segments", "at least one");
 }
 
 TEST(Report, StagesAreFlexible) {

@@ -1,4 +1,5 @@
 // verify rebuilds curves from start + preimage only and re-derives every claim.
+#include "chain_fixtures.h"
 #include "hermite.h"
 #include "verify.h"
 
@@ -25,7 +26,61 @@ nlohmann::json foreign_report(const PHQuintic<double>& c) {
                      {"preimage", {{"w0", {w[0].re, w[0].im}}, {"w1", {w[1].re, w[1].im}}, {"w2", {w[2].re, w[2].im}}}}}}}};
 }
 
+// A foreign report of a chain: only id and, per segment, start and preimage.
+nlohmann::json foreign_chain_report(const std::vector<PHQuintic<double>>& chain) {
+  nlohmann::json segments = nlohmann::json::array();
+  for (const auto& c : chain) segments.push_back(foreign_report(c)["uavs"][0]);
+  for (auto& seg : segments) seg.erase("id");
+  return {{"uavs", {{{"id", "A"}, {"segments", segments}}}}};
+}
+
 }  // namespace
+
+TEST(Verify, ChainOfQuartersHasTheCurvesLengthAndCertificates) {
+  const auto [s, c] = fixtures::short_gentle_path(3.0);
+  ASSERT_TRUE(verify_report(s, parse_report(foreign_report(c))).ok());
+  const auto chain = fixtures::quarters(c);
+  EXPECT_EQ(chain_length(chain), c.convert<Rational>().arc_length());  // the same exact curve
+  const Verification v = verify_report(s, parse_report(foreign_chain_report(chain)));
+  ASSERT_EQ(v.uavs.size(), 1u);
+  EXPECT_TRUE(v.ok()) << (v.failures.empty() ? "" : v.failures[0]);
+  const VerifiedUav& u = v.uavs[0];
+  ASSERT_EQ(u.joints.size(), 3u);
+  for (const JointCheck& j : u.joints) {
+    EXPECT_TRUE(j.ok());
+    EXPECT_EQ(j.curvature_gap, 0);
+  }
+  // Per-segment certificates, and the path's: the maximum of the segments' enclosures, which
+  // encloses the single curve's maximum.
+  ASSERT_EQ(u.uav.segment_certificates.size(), 4u);
+  const CurvatureCertificate single = certify_curvature(c, 1.0 / 3);
+  EXPECT_LE(u.uav.curvature->lower, single.upper);
+  EXPECT_GE(u.uav.curvature->upper, single.lower);
+  for (const SegmentReport& seg : u.uav.segment_certificates) {
+    EXPECT_TRUE(seg.curvature->certified);
+    EXPECT_LE(seg.curvature->upper, u.uav.curvature->upper);
+  }
+  EXPECT_TRUE(u.uav.curvature->segment);
+}
+
+TEST(Verify, ChainBrokenAtOneJointIsRejectedWithTheJointNamed) {
+  const auto [s, c] = fixtures::short_gentle_path(3.0);
+  auto chain = fixtures::quarters(c);
+  // Segment 2's start curvature moved (w1 turned across w0): joint 1 is G1 but not G2.
+  const auto& w = chain[2].preimage();
+  chain[2] = PHQuintic<double>(chain[2].start(), w[0], w[1] + 1e-3 * Complex<double>(-w[0].im, w[0].re), w[2]);
+  const Verification v = verify_report(s, parse_report(foreign_chain_report(chain)));
+  EXPECT_FALSE(v.ok());
+  const auto& joints = v.uavs[0].joints;
+  ASSERT_EQ(joints.size(), 3u);
+  EXPECT_TRUE(joints[0].ok());
+  EXPECT_TRUE(joints[1].position_ok && joints[1].tangent_ok);
+  EXPECT_FALSE(joints[1].curvature_ok);
+  EXPECT_FALSE(joints[2].ok());  // the end of segment 2 moved with its w1
+  bool named = false;
+  for (const std::string& f : v.failures) named = named || f.find("joint 1 (segments[1] -> segments[2])") != std::string::npos;
+  EXPECT_TRUE(named) << (v.failures.empty() ? "" : v.failures[0]);
+}
 
 TEST(Verify, ForeignMinimalReportWhoseClaimsHold) {
   const Scenario s = gentle_scenario(3.0);
@@ -67,7 +122,7 @@ TEST(Verify, SampleScenarioInitialPathsFailAsInThePaper) {
     UavReport entry;
     entry.id = u.id;
     entry.c0 = entry.c5 = c;
-    entry.curve = hermite_least_energy(pose_hermite(u.start, u.goal, c, c));
+    entry.segments = {hermite_least_energy(pose_hermite(u.start, u.goal, c, c))};
     r.uavs.push_back(entry);
   }
   const Verification v = verify_report(s, r);

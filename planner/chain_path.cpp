@@ -1,0 +1,211 @@
+#include "chain_path.h"
+
+#include "measures.h"
+#include "ph_chain.h"
+#include "secant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace phplan {
+namespace {
+
+// Speeds tried as Newton's start, relative to the knots' distance, when the natural start
+// (the distance itself) reaches no solution within the bound.
+constexpr double kGuesses[] = {0.1, 0.3, 1, 3};
+// Segments longer than this times the knots' distance (plus a full turn) are not considered.
+constexpr double kMaxStretch = 3;
+// Samples of the max |kappa| estimate when choosing among a segment's solutions.
+constexpr int kKappaSamples = 64;
+
+std::optional<G2HermiteSegment> fit_segment(const Knot& a, const Knot& b, double kappa_limit, const G2HermiteSegment* warm) {
+  // A refinement's small moves follow their solution; one that loses it is not taken.
+  if (warm) return g2_hermite(a.pose, a.kappa, b.pose, b.kappa, warm->c0, warm->c5, warm->branch);
+  const double natural = std::max(std::hypot(b.pose.x - a.pose.x, b.pose.y - a.pose.y), 1e-9);
+  std::optional<G2HermiteSegment> best;
+  double best_kappa = INFINITY, best_length = INFINITY;
+  const auto consider = [&](double c0, double c5) {
+    for (int k = 0; k < 4; ++k) {
+      const auto seg = g2_hermite(a.pose, a.kappa, b.pose, b.kappa, c0, c5, k);
+      if (!seg) continue;
+      const double length = seg->curve.arc_length();
+      // A loop far longer than the knots' distance and a full turn is no way between them.
+      if (!(length <= kMaxStretch * natural + 2 * std::numbers::pi / kappa_limit)) continue;
+      const double kappa = max_abs_curvature_estimate(seg->curve, nullptr, 0, 1, kKappaSamples);
+      const bool within = kappa <= kappa_limit, best_within = best_kappa <= kappa_limit;
+      if (within ? (!best_within || length < best_length) : (!best_within && kappa < best_kappa)) {
+        best = seg;
+        best_kappa = kappa;
+        best_length = length;
+      }
+    }
+  };
+  consider(natural, natural);
+  if (best_kappa <= kappa_limit) return best;
+  for (double f0 : kGuesses)
+    for (double f5 : kGuesses)
+      if (f0 != 1 || f5 != 1) consider(f0 * natural, f5 * natural);
+  return best;
+}
+
+}  // namespace
+
+std::optional<std::vector<Knot>> skeleton_knots(const Pose& from, const Pose& to, double radius, DubinsWord word,
+                                                const JointPattern& pattern) {
+  const auto path = dubins_path(from, to, radius, word);
+  if (!path) return std::nullopt;
+  const char* pieces = to_string(word);
+  const auto curvature = [&](int k) { return pieces[k] == 'S' ? 0.0 : (pieces[k] == 'L' ? 1 : -1) / radius; };
+  // An arc too short for a joint of its own is flown as part of its neighbours' transition.
+  const auto long_arc = [&](int k) { return pieces[k] != 'S' && path->segment_lengths[k] >= pattern.min_arc * radius; };
+
+  std::vector<Knot> knots{{from, long_arc(0) ? curvature(0) : 0.0}};
+  double start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double length = path->segment_lengths[k];
+    std::vector<double> at;
+    if (pieces[k] == 'S' && length > pattern.min_straight * radius) at.push_back(0.5);
+    if (long_arc(k)) {
+      const int m = static_cast<int>(std::ceil(length / radius / pattern.arc_piece));
+      for (int i = 0; i < m; ++i) at.push_back((i + 0.5) / m);
+    }
+    for (double f : at) knots.push_back({dubins_pose_at(from, *path, start + f * length), curvature(k)});
+    start += length;
+  }
+  knots.push_back({to, long_arc(2) ? curvature(2) : 0.0});
+  return knots;
+}
+
+std::optional<std::vector<Knot>> route_knots(std::span<const Pose> poses, double radius, const JointPattern& pattern) {
+  std::vector<Knot> knots;
+  for (std::size_t k = 0; k + 1 < poses.size(); ++k) {
+    const DubinsWord word = dubins_shortest_path(poses[k], poses[k + 1], radius).word;
+    auto leg = skeleton_knots(poses[k], poses[k + 1], radius, word, pattern);
+    if (!leg) return std::nullopt;
+    if (!knots.empty()) {
+      knots.back().kappa = 0.5 * (knots.back().kappa + leg->front().kappa);
+      leg->erase(leg->begin());
+    }
+    knots.insert(knots.end(), leg->begin(), leg->end());
+  }
+  return knots;
+}
+
+std::optional<ChainCandidate> fit_chain(std::vector<Knot> knots, double kappa_limit, const ChainCandidate* warm) {
+  ChainCandidate out;
+  const bool warm_fits = warm && warm->knots.size() == knots.size();
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const auto seg = fit_segment(knots[i], knots[i + 1], kappa_limit, warm_fits ? &warm->fits[i] : nullptr);
+    if (!seg) return std::nullopt;
+    out.fits.push_back(*seg);
+    out.segments.push_back(seg->curve);
+  }
+  out.knots = std::move(knots);
+  out.length = round_to_nearest(chain_length(out.segments));
+  if (!std::isfinite(out.length)) return std::nullopt;
+  return out;
+}
+
+namespace {
+
+// The refinement's variables: every knot's curvature; the joints' position and heading too (the
+// end poses are the UAV's). Variable v moves knot v / 4.
+struct KnotVariables {
+  std::size_t knots;
+  double radius;
+  std::size_t count() const { return 4 * knots; }
+  bool movable(std::size_t v) const { return v % 4 == 0 || (v / 4 > 0 && v / 4 + 1 < knots); }
+  void move(std::vector<Knot>& k, std::size_t v, double h) const {
+    Knot& knot = k[v / 4];
+    switch (v % 4) {
+      case 0: knot.kappa += h / radius; break;
+      case 1: knot.pose.x += h * radius; break;
+      case 2: knot.pose.y += h * radius; break;
+      default: knot.pose.heading += h; break;
+    }
+  }
+};
+
+double total_excess(const ChainCandidate& c, const SegmentExcess& excess) {
+  double e = 0;
+  for (const auto& s : c.segments) e += excess(s);
+  return e;
+}
+
+}  // namespace
+
+ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double radius, const SegmentExcess& excess,
+                            std::optional<double> target_length, const RefineLimits& limits) {
+  const KnotVariables vars{chain.knots.size(), radius};
+  const auto objective = [&](const ChainCandidate& c) { return target_length ? std::abs(c.length - *target_length) : c.length; };
+  double current = total_excess(chain, excess);
+  long fits = 0;
+  for (double h = limits.step; h >= limits.min_step && fits < limits.fits;) {
+    bool improved = false;
+    for (std::size_t v = 0; v < vars.count(); ++v) {
+      if (!vars.movable(v)) continue;
+      for (double sign : {1.0, -1.0}) {
+        ++fits;
+        std::vector<Knot> knots = chain.knots;
+        vars.move(knots, v, sign * h);
+        const auto next = fit_chain(std::move(knots), kappa_limit, &chain);
+        if (!next) continue;
+        const double e = total_excess(*next, excess);
+        if (e < current || (e == 0 && current == 0 && objective(*next) < objective(chain))) {
+          chain = *next;
+          current = e;
+          improved = true;
+          break;
+        }
+      }
+    }
+    if (!improved) h /= 2;
+  }
+  return chain;
+}
+
+std::optional<ChainCandidate> solve_chain_length(const ChainCandidate& chain, double target, double tolerance,
+                                                 double kappa_limit, double radius, const SegmentExcess& excess) {
+  if (total_excess(chain, excess) > 0) return std::nullopt;
+  const ChainCandidate near = refine_chain(chain, kappa_limit, radius, excess, target, {.min_step = 1e-4});
+  if (std::abs(near.length - target) <= tolerance * target) return near;
+  // The last stretch along the one variable the length depends on most, by a safeguarded secant
+  // (Illinois) on its offset.
+  const KnotVariables vars{near.knots.size(), radius};
+  constexpr double kProbe = 1e-4;
+  std::size_t best_var = 0;
+  double best_slope = 0;
+  for (std::size_t v = 0; v < vars.count(); ++v) {
+    if (!vars.movable(v)) continue;
+    std::vector<Knot> knots = near.knots;
+    vars.move(knots, v, kProbe);
+    if (const auto probe = fit_chain(std::move(knots), kappa_limit, &near)) {
+      const double slope = (probe->length - near.length) / kProbe;
+      if (std::abs(slope) > std::abs(best_slope)) { best_slope = slope; best_var = v; }
+    }
+  }
+  if (best_slope == 0) return std::nullopt;
+  const auto at = [&](double h) {
+    std::vector<Knot> knots = near.knots;
+    vars.move(knots, best_var, h);
+    return fit_chain(std::move(knots), kappa_limit, &near);
+  };
+  // A bracket: the step the slope predicts, widened until the length passes the target.
+  const double h_lo = 0, f_lo = near.length - target;
+  double h_hi = -f_lo / best_slope, f_hi = 0;
+  std::optional<ChainCandidate> hi;
+  for (int k = 0; k < 8; ++k, h_hi *= 2) {
+    hi = at(h_hi);
+    if (!hi) return std::nullopt;
+    f_hi = hi->length - target;
+    if ((f_hi < 0) != (f_lo < 0)) break;
+  }
+  if ((f_hi < 0) == (f_lo < 0)) return std::nullopt;
+  const auto solved = solve_by_secant(h_lo, f_lo, h_hi, f_hi, tolerance * target, at,
+                                      [&](const ChainCandidate& c) { return c.length - target; });
+  if (!solved || total_excess(*solved, excess) > 0) return std::nullopt;
+  return solved;
+}
+
+}  // namespace phplan
