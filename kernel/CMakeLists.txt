@@ -9,7 +9,8 @@ add_library(phplan_kernel STATIC
   curvature_certificate.cpp
   clearance_certificate.cpp
   separation_certificate.cpp
-  paper_offset_test.cpp)
+  paper_offset_test.cpp
+  ph_chain.cpp)
 add_library(phplan::kernel ALIAS phplan_kernel)
 # Position-independent: it is linked into the Python module (and may be into users' shared
 # libraries).
@@ -24,4 +25,4 @@ target_compile_features(phplan_kernel PUBLIC cxx_std_20)
 install(TARGETS phplan_kernel EXPORT phplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The public surface (docs/library.md). real_roots.h, nonnegativity.h, curve_piece.h and
 # offset.h are internals of the certificates and stay private.
-phplan_public_headers(number.h bernstein.h ph_quintic.h zone.h hermite.h measures.h dubins.h certificates.h)
+phplan_public_headers(number.h bernstein.h ph_quintic.h zone.h hermite.h measures.h dubins.h certificates.h ph_chain.h)

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -132,14 +133,17 @@ int run_verify(const std::string& scenario_path, const std::string& report_path,
   if (json) {
     std::cout << to_ordered_json(v, scenario.name).dump(2) << "\n";
   } else {
-    std::printf("%-10s %-14s %-24s %-24s %s\n", "uav", "length", "max |kappa| (limit)", "min clearance (req.)", "pose");
+    std::printf("%-10s %-14s %-9s %-24s %-24s %s\n", "uav", "length", "segments", "max |kappa| (limit)", "min clearance (req.)",
+                "pose, joints");
     for (const VerifiedUav& u : v.uavs) {
       const auto& k = *u.uav.curvature;
       const auto& c = *u.uav.clearance;
-      std::printf("%-10s %-14s %-24s %-24s %s\n", u.uav.id.c_str(), fixed(u.uav.curve.arc_length(), 10).c_str(),
+      const bool joints_ok = std::all_of(u.joints.begin(), u.joints.end(), [](const JointCheck& j) { return j.ok(); });
+      std::printf("%-10s %-14s %-9zu %-24s %-24s %s, %s\n", u.uav.id.c_str(),
+                  fixed(round_to_nearest(chain_length(u.uav.segments)), 10).c_str(), u.uav.segments.size(),
                   (fixed(k.upper) + " (" + fixed(k.limit) + ") " + (k.certified ? "ok" : "FAIL")).c_str(),
                   (fixed(c.lower) + " (" + fixed(c.required) + ") " + (c.certified ? "ok" : "FAIL")).c_str(),
-                  u.pose_ok ? "ok" : "FAIL");
+                  u.pose_ok ? "ok" : "FAIL", u.joints.empty() ? "-" : joints_ok ? "ok" : "FAIL");
     }
     for (std::size_t i = 0; i < v.separations.size(); ++i)
       std::printf("separation %s/%s: min %s (required %s) %s\n", v.pairs[i].first.c_str(), v.pairs[i].second.c_str(),

@@ -1,6 +1,6 @@
 #include "sweep.h"
 
-#include "measures.h"
+#include "ph_chain.h"
 #include "plan_output.h"
 #include "trajectory.h"
 
@@ -44,7 +44,7 @@ SweepRow row_of(const std::string& stem, const PlanReport& report, std::optional
     for (const UavReport& u : report.uavs)
       if (u.dubins_length) {
         // As the report states it: the exact length rounded, over the Dubins length.
-        const double ratio = exact_arc_length(u.curve) / *u.dubins_length;
+        const double ratio = round_to_nearest(chain_length(u.segments)) / *u.dubins_length;
         row.max_length_over_dubins = std::max(row.max_length_over_dubins.value_or(ratio), ratio);
       }
   } else if (report.status == "infeasible") {

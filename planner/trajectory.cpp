@@ -1,6 +1,6 @@
 #include "trajectory.h"
 
-#include "measures.h"
+#include "ph_chain.h"
 
 #include <charconv>
 #include <cmath>
@@ -25,26 +25,27 @@ TrajectoryRow row(const PHQuintic<double>& curve, double time, double s, double 
 
 }  // namespace
 
-std::vector<TrajectoryRow> trajectory_rows(const PHQuintic<double>& curve, double speed, double dt) {
+std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> path, double speed, double dt) {
   if (!(std::isfinite(speed) && speed > 0)) throw std::invalid_argument("speed: expected a finite number > 0");
   if (!(std::isfinite(dt) && dt > 0)) throw std::invalid_argument("dt: expected a finite number > 0");
-  const ArcLengthInverse inverse(curve);
-  const double length = inverse.length();
+  const ChainArcLength along(path);
+  const double length = along.length();
   std::vector<TrajectoryRow> rows;
   // Steps are k * dt (not accumulated sums, which drift); a step within rounding of the
   // arrival is the arrival row itself.
   for (long k = 0;; ++k) {
     const double time = k * dt, s = speed * time;
     if (s >= length * (1 - 1e-12)) break;
-    rows.push_back(row(curve, time, s, k == 0 ? 0.0 : inverse(s)));
+    const ChainArcLength::Location at = along.locate(s);
+    rows.push_back(row(path[at.segment], time, s, at.t));
   }
-  rows.push_back(row(curve, length / speed, length, 1.0));
+  rows.push_back(row(path.back(), length / speed, length, 1.0));
   return rows;
 }
 
-std::string trajectory_csv(const PHQuintic<double>& curve, double speed, double dt) {
+std::string trajectory_csv(std::span<const PHQuintic<double>> path, double speed, double dt) {
   std::string out = "time,s,x,y,heading_deg,curvature\n";
-  for (const TrajectoryRow& r : trajectory_rows(curve, speed, dt)) {
+  for (const TrajectoryRow& r : trajectory_rows(path, speed, dt)) {
     out += shortest_decimal(r.time);
     for (double v : {r.s, r.x, r.y, r.heading_deg, r.curvature}) {
       out += ',';

@@ -1,10 +1,12 @@
 // Trajectories (report.md, "Trajectories"): what a flight controller or simulator consumes.
-// One row per time step at constant speed, first at time 0 (the start pose), last exactly at
-// the arrival (s = length, the goal pose).
+// One row per time step at constant speed along the whole path (a chain of PH quintics flown in
+// order), first at time 0 (the start pose), last exactly at the arrival (s = length, the goal
+// pose).
 #pragma once
 
 #include "ph_quintic.h"
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -17,11 +19,11 @@ struct TrajectoryRow {
 
 // The rows at time k dt (s = speed k dt < L), then the arrival row at s = L, t = 1.
 // speed and dt must be finite and > 0 (else std::invalid_argument).
-std::vector<TrajectoryRow> trajectory_rows(const PHQuintic<double>& curve, double speed, double dt);
+std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> path, double speed, double dt);
 
 // CSV with header `time,s,x,y,heading_deg,curvature`; heading in degrees counter-clockwise
 // from +x, curvature signed (positive turning left): trajectory_rows in shortest round-trip form.
-std::string trajectory_csv(const PHQuintic<double>& curve, double speed, double dt);
+std::string trajectory_csv(std::span<const PHQuintic<double>> path, double speed, double dt);
 
 // v in the shortest decimal form that reads back to the same binary64 ("-0" is written "0"):
 // how phplan's CSV files write numbers.

@@ -55,7 +55,7 @@ py::dict trajectory_columns(const Curve& curve, double speed, double dt) {
   std::vector<TrajectoryRow> rows;
   {
     py::gil_scoped_release release;
-    rows = trajectory_rows(curve, speed, dt);
+    rows = trajectory_rows(std::span(&curve, 1), speed, dt);
   }
   py::dict columns;
   const auto column = [&](const char* name, double TrajectoryRow::*field) {
@@ -245,7 +245,8 @@ PYBIND11_MODULE(_phplan, m) {
     return certify_clearance(curve, zones.zones, required, tolerance);
   }, py::arg("curve"), py::arg("zones"), py::arg("required"), py::arg("tolerance") = 1e-9, released,
         "Proves min signed distance to the zones >= required or refutes it; encloses the minimum.");
-  m.def("certify_separation", &certify_separation, py::arg("a"), py::arg("b"), py::arg("required"),
+  m.def("certify_separation",
+        py::overload_cast<const Curve&, const Curve&, double, double>(&certify_separation), py::arg("a"), py::arg("b"), py::arg("required"),
         py::arg("tolerance") = 1e-9, released,
         "Two UAVs leaving together at one speed: proves their distance stays >= required or refutes it.");
 }

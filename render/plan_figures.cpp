@@ -1,6 +1,7 @@
 #include "plan_figures.h"
 
 #include "measures.h"
+#include "ph_chain.h"
 
 #include <algorithm>
 #include <array>
@@ -31,9 +32,6 @@ std::string format(const char* fmt, double v) {
 Rgba with_alpha(Rgba c, std::uint8_t a) { return {c.r, c.g, c.b, a}; }
 Stroke solid(Rgba colour, double width) { return {colour, width, {}}; }
 
-// The path of a UAV as the segments it is flown along (a single quintic is one segment).
-std::vector<PHQuintic<double>> segments_of(const UavReport& uav) { return {uav.curve}; }
-
 struct PathPoint {
   std::size_t segment;
   double t;
@@ -45,7 +43,7 @@ struct Path {
   std::vector<double> start_length;  // arc length before each segment
   double length = 0;
 
-  explicit Path(const UavReport& uav) : segments(segments_of(uav)) {
+  explicit Path(const UavReport& uav) : segments(uav.segments) {
     for (const auto& s : segments) {
       start_length.push_back(length);
       length += s.arc_length();
@@ -260,19 +258,19 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
     axes.legend(length_label(uav, path, i < options.legend_notes.size() ? options.legend_notes[i] : ""),
                 solid(colour, 2.5));
 
-    // Broken constraints at their certified witnesses (single-segment witnesses are parameters
-    // of the first segment).
-    const auto mark = [&](double t, const std::string& text) {
-      const Point p = path.at({0, t});
+    // Broken constraints at their certified witnesses (a chain's certificate names the segment
+    // its witness parameter is on).
+    const auto mark = [&](std::optional<int> segment, double t, const std::string& text) {
+      const Point p = path.at({static_cast<std::size_t>(segment.value_or(0)), t});
       axes.marker(p, render::Marker::cross, kViolation, 14);
       axes.text({p.x + 9 * unit, p.y + 9 * unit}, text, kViolation, 12);
     };
     if (uav.curvature && !uav.curvature->certified && uav.curvature->witness_t)
-      mark(*uav.curvature->witness_t, uav.curvature->cusp ? witness_label("cusp", *uav.curvature->witness_t)
+      mark(uav.curvature->segment, *uav.curvature->witness_t, uav.curvature->cusp ? witness_label("cusp", *uav.curvature->witness_t)
                                                            : witness_label("|κ| > 1/ρ", *uav.curvature->witness_t));
     if (uav.clearance && !uav.clearance->certified && uav.clearance->witness_t) {
       const std::string zone = uav.nearest_zone_id ? " " + *uav.nearest_zone_id : std::string();
-      mark(*uav.clearance->witness_t, witness_label(uav.clearance->upper < 0 ? "enters" + zone : "inside the margin of" + zone,
+      mark(uav.clearance->segment, *uav.clearance->witness_t, witness_label(uav.clearance->upper < 0 ? "enters" + zone : "inside the margin of" + zone,
                                                     *uav.clearance->witness_t));
     }
 
@@ -287,9 +285,10 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
       axes.marker(path.at(p), render::Marker::ring, kViolation, 11);
     }
     if (options.closest_approach && uav.curvature) {
-      double argmax = 0;
-      max_abs_curvature_estimate(path.segments[0], &argmax);
-      axes.marker(path.at({0, argmax}), render::Marker::square, kViolation, 8);
+      const PathPoint p = argmin_on_path(path, [&](const PathPoint& q) {
+        return -std::abs(path.segments[q.segment].curvature(q.t));
+      });
+      axes.marker(path.at(p), render::Marker::square, kViolation, 8);
     }
   }
 
@@ -300,12 +299,14 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
       if (uavs[i].id == options.separation->first) a = &paths[i];
       if (uavs[i].id == options.separation->second) b = &paths[i];
     }
-    if (a && b && a->segments.size() == 1 && b->segments.size() == 1) {
-      const ArcLengthInverse ta(a->segments[0]), tb(b->segments[0]);
+    if (a && b) {
+      const ChainArcLength ta(a->segments), tb(b->segments);
       const double common = std::min(ta.length(), tb.length());
-      const auto points = [&](double s) {
-        return std::pair{to_point(a->segments[0].point(ta(s))), to_point(b->segments[0].point(tb(s)))};
+      const auto at = [](const Path& path, const ChainArcLength& along, double s) {
+        const ChainArcLength::Location l = along.locate(s);
+        return path.at({l.segment, l.t});
       };
+      const auto points = [&](double s) { return std::pair{at(*a, ta, s), at(*b, tb, s)}; };
       double best_s = 0, best = std::numeric_limits<double>::infinity();
       for (int k = 0; k <= 2000; ++k) {
         const auto [p, q] = points(common * k / 2000);
@@ -320,10 +321,12 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
     }
   }
 
-  if (options.offsets) axes.legend("±d_s offsets", Stroke{{90, 90, 90, 220}, 1.2, {7, 5}});
+  const bool margins = std::any_of(scenario.uavs.begin(), scenario.uavs.end(), [](const UavSpec& u) { return u.safety_margin > 0; });
+  if (options.offsets && margins) axes.legend("±d_s offsets", Stroke{{90, 90, 90, 220}, 1.2, {7, 5}});
   if (options.tangent_circles) axes.legend("tangent circles, radius ρ", solid({90, 90, 90, 120}, 1.0));
   axes.text({bounds.xmin - pad * 0.8, bounds.ymin - 1.6 * pad},
-            "○ closest approach to a zone   □ largest |κ|   × broken constraint at its certified witness",
+            "○ closest approach to a zone   □ largest |κ| (black), joint between segments (path colour)   "
+            "× broken constraint at its certified witness",
             {60, 60, 60, 255}, 12);
 
   DrawnFigure drawn{figure.render(), {axes}};

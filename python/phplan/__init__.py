@@ -37,7 +37,7 @@ __all__ = [
     "ClearanceCertificate", "CurvatureCertificate", "HermiteBranches", "InputError", "PHQuintic",
     "Scenario", "SeparationCertificate", "Zones", "certify_clearance", "certify_curvature",
     "certify_separation", "curves", "default_scenario", "hermite", "hermite_from_poses", "plan",
-    "scenario", "verify",
+    "scenario", "segments", "verify",
 ]
 
 
@@ -81,9 +81,23 @@ def certify_clearance(curve, zones, required, tolerance=1e-9):
     return _phplan.certify_clearance(curve, zones, required, tolerance)
 
 
-def curves(report):
-    """The exact path of every UAV of a report (dict): {id: PHQuintic} from start + preimage."""
+def segments(report):
+    """The exact path of every UAV of a report (dict): {id: [PHQuintic, ...]}, the segments flown
+    in order (one for a single quintic), each from its start + preimage."""
     def point(xy):
         return complex(xy[0], xy[1])
-    return {u["id"]: PHQuintic(point(u["start"]), *(point(u["preimage"][w]) for w in ("w0", "w1", "w2")))
-            for u in report["uavs"]}
+
+    def curve(entry):
+        return PHQuintic(point(entry["start"]), *(point(entry["preimage"][w]) for w in ("w0", "w1", "w2")))
+    return {u["id"]: [curve(s) for s in u["segments"]] if "segments" in u else [curve(u)] for u in report["uavs"]}
+
+
+def curves(report):
+    """The exact path of every single-quintic UAV of a report (dict): {id: PHQuintic}. A UAV
+    flying a chain is a ValueError naming it; `segments(report)` gives every path."""
+    out = {}
+    for uav_id, path in segments(report).items():
+        if len(path) != 1:
+            raise ValueError(f"uav {uav_id!r} flies {len(path)} segments: use phplan.segments(report)")
+        out[uav_id] = path[0]
+    return out

@@ -52,12 +52,13 @@ std::vector<Point> drawn_curve_pixels(const Scenario& scenario, const std::vecto
   for (const UavReport& u : uavs) {
     const UavSpec& spec = *std::find_if(scenario.uavs.begin(), scenario.uavs.end(),
                                         [&](const UavSpec& s) { return s.id == u.id; });
-    for (int k = 0; k <= 2000; ++k) {
-      const double t = k / 2000.0;
-      const Complex<double> p = u.curve.point(t), n = u.curve.unit_normal(t);
-      for (double d : {0.0, spec.safety_margin, -spec.safety_margin})
-        out.push_back(axes.to_pixel({p.re + d * n.re, p.im + d * n.im}));
-    }
+    for (const PHQuintic<double>& seg : u.segments)
+      for (int k = 0; k <= 2000; ++k) {
+        const double t = k / 2000.0;
+        const Complex<double> p = seg.point(t), n = seg.unit_normal(t);
+        for (double d : {0.0, spec.safety_margin, -spec.safety_margin})
+          out.push_back(axes.to_pixel({p.re + d * n.re, p.im + d * n.im}));
+      }
     for (const Pose& pose : {spec.start, spec.goal})
       for (double side : {1.0, -1.0}) {
         const double rho = spec.min_turn_radius;
@@ -194,12 +195,12 @@ TEST_F(SceneTest, ZoneFillAtInteriorPoints) {
 TEST_F(SceneTest, PathColourWherePathPointsMap) {
   for (std::size_t i = 0; i < optimal_plan().uavs.size(); ++i) {
     const UavReport& u = optimal_plan().uavs[i];
-    int hits = 0;
-    const int samples = 300;
-    for (int k = 0; k <= samples; ++k) {
-      const Complex<double> p = u.curve.point(double(k) / samples);
-      hits += near_colour(pixel_at(image(), axes().to_pixel({p.re, p.im})), uav_colour(i), 12);
-    }
+    int hits = 0, samples = 0;
+    for (const PHQuintic<double>& seg : u.segments)
+      for (int k = 0; k <= 300; ++k, ++samples) {
+        const Complex<double> p = seg.point(k / 300.0);
+        hits += near_colour(pixel_at(image(), axes().to_pixel({p.re, p.im})), uav_colour(i), 12);
+      }
     EXPECT_GT(hits, 0.85 * samples) << u.id;
   }
 }
@@ -209,14 +210,16 @@ TEST_F(SceneTest, OffsetsAreDashed) {
     const UavReport& u = optimal_plan().uavs[i];
     const double d = paper_scenario().uavs[i].safety_margin;
     int on = 0, total = 0;
-    for (int k = 0; k <= 3000; ++k) {
-      const double t = k / 3000.0;
-      const Complex<double> p = u.curve.point(t), n = u.curve.unit_normal(t);
-      const Point q = axes().to_pixel({p.re + d * n.re, p.im + d * n.im});
-      if (!inside_image(image(), q)) continue;
-      const Rgba c = pixel_at(image(), q);
-      ++total;
-      on += !near_colour(c, kBackground, 20) && !near_colour(c, blend(kZoneFill, kBackground), 20);
+    for (const PHQuintic<double>& seg : u.segments) {
+      for (int k = 0; k <= 3000; ++k) {
+        const double t = k / 3000.0;
+        const Complex<double> p = seg.point(t), n = seg.unit_normal(t);
+        const Point q = axes().to_pixel({p.re + d * n.re, p.im + d * n.im});
+        if (!inside_image(image(), q)) continue;
+        const Rgba c = pixel_at(image(), q);
+        ++total;
+        on += !near_colour(c, kBackground, 20) && !near_colour(c, blend(kZoneFill, kBackground), 20);
+      }
     }
     ASSERT_GT(total, 1000);
     EXPECT_GT(on, 0.3 * total) << u.id;
@@ -255,8 +258,9 @@ TEST(PaperFigures, BrokenConstraintsMarkedAtTheirWitness) {
   int marks = 0;
   for (const UavReport& u : stage->uavs)
     for (const auto& witness : {u.curvature->witness_t, u.clearance->witness_t}) {
+      ASSERT_EQ(u.segments.size(), 1u);  // paper mode: the paper's single quintics
       if (!witness) continue;
-      const Complex<double> p = u.curve.point(*witness);
+      const Complex<double> p = u.segments.at(0).point(*witness);
       const Point q = drawn.axes[0].to_pixel({p.re, p.im});
       // The cross's centre is drawn in the mark colour, over the path.
       bool found = false;
@@ -277,19 +281,23 @@ TEST(Profiles, CurvatureAndClearanceCurvesAndBounds) {
   for (std::size_t i = 0; i < plan.uavs.size(); ++i) {
     const UavReport& u = plan.uavs[i];
     const render::Axes& kappa = drawn.axes[2 * i];
-    int hits = 0;
-    for (int k = 0; k <= 200; ++k) {
-      const double t = k / 200.0;
-      hits += near_colour(pixel_at(drawn.image, kappa.to_pixel({u.curve.arc_length(t), u.curve.curvature(t)})),
-                          uav_colour(i), 12);
+    int hits = 0, samples = 0;
+    double before = 0;  // arc length flown before the segment
+    for (const PHQuintic<double>& seg : u.segments) {
+      for (int k = 0; k <= 200; ++k, ++samples) {
+        const double t = k / 200.0;
+        hits += near_colour(pixel_at(drawn.image, kappa.to_pixel({before + seg.arc_length(t), seg.curvature(t)})),
+                            uav_colour(i), 12);
+      }
+      before += seg.arc_length();
     }
-    EXPECT_GT(hits, 170) << u.id;
+    EXPECT_GT(hits, 0.85 * samples) << u.id;
     // The bound lines +-1/rho are dashed in the mark colour.
     const double rho = paper_scenario().uavs[i].min_turn_radius;
     for (double side : {1.0, -1.0}) {
       int dark = 0;
       for (int k = 0; k <= 100; ++k)
-        dark += near_colour(pixel_at(drawn.image, kappa.to_pixel({u.curve.arc_length() * k / 100, side / rho})), kViolation, 60);
+        dark += near_colour(pixel_at(drawn.image, kappa.to_pixel({before * k / 100, side / rho})), kViolation, 60);
       EXPECT_GT(dark, 20) << u.id;
       EXPECT_LT(dark, 95) << u.id;
     }

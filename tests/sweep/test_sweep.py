@@ -17,12 +17,12 @@ import pytest
 
 PHPLAN = os.environ["PHPLAN_BIN"]
 SOURCE = Path(os.environ["PHPLAN_SOURCE_DIR"])
-# Solved (one and two UAVs), infeasible (rho = 300 cannot turn in time) and bad input (a typo).
+# Solved (one and two UAVs), infeasible (a goal boxed in by zones) and bad input (a typo).
 SCENARIOS = {
     "gentle": SOURCE / "tests/planner/data/gentle-scenario.json",
     "one-uav": SOURCE / "tests/e2e/data/one-uav.json",
     "sample": SOURCE / "tests/planner/data/two-uav-sample.json",
-    "tight": SOURCE / "tests/planner/data/tight-scenario.json",
+    "boxed": SOURCE / "tests/planner/data/boxed-scenario.json",
     "typo": SOURCE / "tests/planner/data/typo-scenario.json",
 }
 COLUMNS = ["scenario", "status", "common_length", "max_length_over_dubins", "seconds", "certificate_nodes", "message"]
@@ -86,7 +86,7 @@ def test_summary_rows_match_reports(folder, sweep):
         else:
             assert row["common_length"] == "" and row["message"] == report["reason"]
     assert {r["scenario"]: r["status"] for r in rows} == {
-        "gentle": "solved", "one-uav": "solved", "sample": "solved", "tight": "infeasible", "typo": "bad_input"}
+        "gentle": "solved", "one-uav": "solved", "sample": "solved", "boxed": "infeasible", "typo": "bad_input"}
 
 
 def test_rerun_resumes_and_gives_the_same_summary(folder, sweep):
@@ -129,7 +129,7 @@ def test_two_jobs_give_the_same_summary(folder, sweep, tmp_path):
     run = phplan("sweep", folder, "--output", tmp_path, "--jobs", 2)
     assert run.returncode == 2
     assert results(summary(tmp_path)) == results(summary(sweep[0]))
-    for stem in ("gentle", "one-uav", "sample", "tight"):
+    for stem in ("gentle", "one-uav", "sample", "boxed"):
         assert (tmp_path / stem / "report.json").read_bytes() == (sweep[0] / stem / "report.json").read_bytes()
 
 
@@ -173,7 +173,7 @@ def test_slurm_tasks_then_merge_give_the_sweep_summary(folder, sweep, tmp_path):
                               text=True, env={**os.environ, "PHPLAN": PHPLAN, "SLURM_ARRAY_TASK_ID": str(i)})
 
     codes = {stems[i]: task(i).returncode for i in range(len(stems)) if stems[i] != "sample"}
-    assert codes == {"gentle": 0, "one-uav": 0, "tight": 0, "typo": 1}  # only bad input fails a task
+    assert codes == {"gentle": 0, "one-uav": 0, "boxed": 0, "typo": 1}  # only bad input fails a task
     # Merged before the last task ran: its row says so.
     merge = phplan("sweep", "--merge", out, folder)
     assert merge.returncode == 2  # bad input outranks a missing plan
@@ -189,7 +189,7 @@ def test_slurm_tasks_then_merge_give_the_sweep_summary(folder, sweep, tmp_path):
 def test_unwritable_outputs_are_an_error_row_and_the_sweep_goes_on(tmp_path):
     folder = tmp_path / "scenarios"
     folder.mkdir()
-    for stem in ("gentle", "tight"):
+    for stem in ("gentle", "boxed"):
         shutil.copy(SCENARIOS[stem], folder / f"{stem}.json")
     out = tmp_path / "out"
     out.mkdir()
@@ -198,7 +198,7 @@ def test_unwritable_outputs_are_an_error_row_and_the_sweep_goes_on(tmp_path):
     assert run.returncode == 3
     rows = {r["scenario"]: r for r in summary(out)}
     assert rows["gentle"]["status"] == "error" and "gentle" in rows["gentle"]["message"]
-    assert rows["tight"]["status"] == "infeasible"
+    assert rows["boxed"]["status"] == "infeasible"
 
 
 @pytest.mark.parametrize("args, field", [
