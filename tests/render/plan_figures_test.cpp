@@ -3,6 +3,7 @@
 // points map, dashes along the offsets, legend text, the marks of broken constraints at their
 // certified witnesses, the profiles' curves and bounds, and byte-identical PNGs on a second
 // render.
+#include "ph_chain.h"
 #include "plan.h"
 #include "plan_figures.h"
 
@@ -301,6 +302,40 @@ TEST(Profiles, CurvatureAndClearanceCurvesAndBounds) {
       EXPECT_GT(dark, 20) << u.id;
       EXPECT_LT(dark, 95) << u.id;
     }
+  }
+}
+
+TEST(Scene, ChainsAreDrawnWithTheirJointsMarked) {
+  // UAV1's path cut into a chain: its own first segment, then two G2 successors.
+  UavReport uav = optimal_plan().uavs.at(0);
+  uav.segments.push_back(g2_successor(uav.segments.back(), 1, 1.0, {1.2, 0.2}));
+  uav.segments.push_back(g2_successor(uav.segments.back(), 1, 0.9, {1.0, -0.1}));
+  SceneOptions options;
+  options.closest_approach = false;
+  options.offsets = false;
+  const DrawnFigure drawn = draw_scene(paper_scenario(), {uav}, options);
+  for (std::size_t k = 1; k < uav.segments.size(); ++k) {
+    const PHQuintic<double>& seg = uav.segments[k];
+    // Off the path's 2.5 px stroke, inside the joint's 8 px square: the square is there.
+    const Complex<double> p = seg.start(), n = seg.unit_normal(0);
+    const Point q = drawn.axes[0].to_pixel({p.re, p.im});
+    const Point n_px = drawn.axes[0].to_pixel({p.re + n.re, p.im + n.im});
+    const double len = std::hypot(n_px.x - q.x, n_px.y - q.y);
+    const Point beside{q.x + 3 * (n_px.x - q.x) / len, q.y + 3 * (n_px.y - q.y) / len};
+    EXPECT_TRUE(near_colour(pixel_at(drawn.image, beside), uav_colour(0), 12)) << "joint " << k - 1;
+    // Beside the middle of a segment, where no joint is, only background.
+    const Complex<double> m = seg.point(0.5), mn = seg.unit_normal(0.5);
+    const Point mq = drawn.axes[0].to_pixel({m.re, m.im}), mq1 = drawn.axes[0].to_pixel({m.re + mn.re, m.im + mn.im});
+    const double mlen = std::hypot(mq1.x - mq.x, mq1.y - mq.y);
+    EXPECT_FALSE(near_colour(pixel_at(drawn.image, {mq.x + 3 * (mq1.x - mq.x) / mlen, mq.y + 3 * (mq1.y - mq.y) / mlen}),
+                             uav_colour(0), 12)) << "segment " << k;
+    // And every segment is drawn in the path's colour.
+    int hits = 0;
+    for (int j = 0; j <= 100; ++j) {
+      const Complex<double> r = seg.point(j / 100.0);
+      hits += near_colour(pixel_at(drawn.image, drawn.axes[0].to_pixel({r.re, r.im})), uav_colour(0), 12);
+    }
+    EXPECT_GT(hits, 85) << "segment " << k;
   }
 }
 
