@@ -265,13 +265,14 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
       axes.marker(p, render::Marker::cross, kViolation, 14);
       axes.text({p.x + 9 * unit, p.y + 9 * unit}, text, kViolation, 12);
     };
-    if (uav.curvature && !uav.curvature->certified && uav.curvature->witness_t)
-      mark(uav.curvature->segment, *uav.curvature->witness_t, uav.curvature->cusp ? witness_label("cusp", *uav.curvature->witness_t)
-                                                           : witness_label("|κ| > 1/ρ", *uav.curvature->witness_t));
+    if (uav.curvature && !uav.curvature->certified && uav.curvature->witness_t) {
+      const double t = *uav.curvature->witness_t;
+      mark(uav.curvature->segment, t, witness_label(uav.curvature->cusp ? "cusp" : "|κ| > 1/ρ", t));
+    }
     if (uav.clearance && !uav.clearance->certified && uav.clearance->witness_t) {
+      const double t = *uav.clearance->witness_t;
       const std::string zone = uav.nearest_zone_id ? " " + *uav.nearest_zone_id : std::string();
-      mark(uav.clearance->segment, *uav.clearance->witness_t, witness_label(uav.clearance->upper < 0 ? "enters" + zone : "inside the margin of" + zone,
-                                                    *uav.clearance->witness_t));
+      mark(uav.clearance->segment, t, witness_label(uav.clearance->upper < 0 ? "enters" + zone : "inside the margin of" + zone, t));
     }
 
     if (options.closest_approach && !scenario.zones.empty()) {
@@ -309,8 +310,9 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
       const auto points = [&](double s) { return std::pair{at(*a, ta, s), at(*b, tb, s)}; };
       double best_s = 0, best = std::numeric_limits<double>::infinity();
       for (int k = 0; k <= 2000; ++k) {
-        const auto [p, q] = points(common * k / 2000);
-        if (const double d = std::hypot(p.x - q.x, p.y - q.y); d < best) best = d, best_s = common * k / 2000;
+        const double s = std::min(common, common * k / 2000);  // locate() refuses s past the end
+        const auto [p, q] = points(s);
+        if (const double d = std::hypot(p.x - q.x, p.y - q.y); d < best) best = d, best_s = s;
       }
       const auto [p, q] = points(best_s);
       axes.polyline({p, q}, Stroke{kViolation, 1.2, {3, 3}});
@@ -321,7 +323,8 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
     }
   }
 
-  const bool margins = std::any_of(scenario.uavs.begin(), scenario.uavs.end(), [](const UavSpec& u) { return u.safety_margin > 0; });
+  const bool margins =
+      std::any_of(scenario.uavs.begin(), scenario.uavs.end(), [](const UavSpec& u) { return u.safety_margin > 0; });
   if (options.offsets && margins) axes.legend("±d_s offsets", Stroke{{90, 90, 90, 220}, 1.2, {7, 5}});
   if (options.tangent_circles) axes.legend("tangent circles, radius ρ", solid({90, 90, 90, 120}, 1.0));
   axes.text({bounds.xmin - pad * 0.8, bounds.ymin - 1.6 * pad},
