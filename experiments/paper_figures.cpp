@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     std::snprintf(title, sizeof title, "optimal mode: common length %.2f (paper 42.57, our paper pipeline %.2f)",
                   optimal.common_length.value_or(0), paper.common_length.value_or(0));
     options.title = title;
-    options.separation = optimal.separation_pair;
+    options.separation = figures::separation_mark(optimal);
     outputs.files.emplace_back("optimal.png", render::encode_png(figures::draw_scene(scenario, optimal.uavs, options).image));
     outputs.files.emplace_back("optimal_profiles.png",
                                render::encode_png(figures::draw_profiles(scenario, optimal.uavs, title).image));

@@ -37,20 +37,20 @@ struct PathPoint {
   double t;
 };
 
-// A point of a path by segment and parameter, with the arc length flown before it.
+// A UAV's path: its segments, and arc length along them (the exact length, and each segment's
+// start, rounded; ph_chain.h).
 struct Path {
   std::vector<PHQuintic<double>> segments;
-  std::vector<double> start_length;  // arc length before each segment
-  double length = 0;
+  ChainArcLength along;
 
-  explicit Path(const UavReport& uav) : segments(uav.segments) {
-    for (const auto& s : segments) {
-      start_length.push_back(length);
-      length += s.arc_length();
-    }
-  }
+  explicit Path(const UavReport& uav) : segments(uav.segments), along(segments) {}
   Point at(const PathPoint& p) const { return to_point(segments[p.segment].point(p.t)); }
-  double arc_length(const PathPoint& p) const { return start_length[p.segment] + segments[p.segment].arc_length(p.t); }
+  // The point at arc length s, clamped to [0, L] (locate() refuses what rounding puts past it).
+  Point at_arc_length(double s) const {
+    const ChainArcLength::Location l = along.locate(std::clamp(s, 0.0, along.length()));
+    return at({l.segment, l.t});
+  }
+  double length() const { return along.length(); }
 };
 
 // The signed distance of the scenario's zones (negative inside) and the nearest boundary point;
@@ -151,7 +151,7 @@ const UavSpec* spec_of(const Scenario& scenario, const std::string& id) {
 }
 
 std::string length_label(const UavReport& uav, const Path& path, const std::string& note) {
-  std::string label = uav.id + ": L = " + format("%.2f", path.length);
+  std::string label = uav.id + ": L = " + format("%.2f", path.length());
   if (path.segments.size() > 1) label += " (" + std::to_string(path.segments.size()) + " segments)";
   if (!note.empty()) label += " " + note;
   if (uav.clearance && std::isfinite(uav.clearance->lower)) label += ", clearance " + format("%.3f", uav.clearance->lower);
@@ -222,13 +222,17 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
   const double legend_room = (legend_rows * 20.0 + 20) / options.height * bounds.span();
 
   render::Figure figure(options.width, options.height, kBackground);
-  render::Axes& axes = figure.add_axes({70, 50, options.width - 100, options.height - 110});
+  const render::Viewport view{70, 50, options.width - 100, options.height - 110};
+  render::Axes& axes = figure.add_axes(view);
   axes.set_equal_aspect(true);
-  axes.set_limits(bounds.xmin - pad, bounds.xmax + pad, bounds.ymin - 2 * pad, bounds.ymax + pad + legend_room);
+  const double xmin = bounds.xmin - pad, xmax = bounds.xmax + pad;
+  const double ymin = bounds.ymin - 2 * pad, ymax = bounds.ymax + pad + legend_room;
+  axes.set_limits(xmin, xmax, ymin, ymax);
   axes.set_title(options.title);
   axes.set_labels("x", "y");
   draw_zones(axes, scenario);
-  const double unit = bounds.span() / options.width;  // about one pixel, in world units
+  // One pixel in world units: equal aspect widens the tighter range to fill the viewport.
+  const double unit = std::max((xmax - xmin) / view.width, (ymax - ymin) / view.height);
 
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     const UavReport& uav = uavs[i];
@@ -301,25 +305,37 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
       if (uavs[i].id == options.separation->second) b = &paths[i];
     }
     if (a && b) {
-      const ChainArcLength ta(a->segments), tb(b->segments);
-      const double common = std::min(ta.length(), tb.length());
-      const auto at = [](const Path& path, const ChainArcLength& along, double s) {
-        const ChainArcLength::Location l = along.locate(s);
-        return path.at({l.segment, l.t});
-      };
-      const auto points = [&](double s) { return std::pair{at(*a, ta, s), at(*b, tb, s)}; };
-      double best_s = 0, best = std::numeric_limits<double>::infinity();
-      for (int k = 0; k <= 2000; ++k) {
-        const double s = std::min(common, common * k / 2000);  // locate() refuses s past the end
+      // Where the certificate's witness is known, there; else the sampled closest approach.
+      const std::optional<SeparationCertificate>& cert = options.separation->certificate;
+      const auto points = [&](double s) { return std::pair{a->at_arc_length(s), b->at_arc_length(s)}; };
+      const auto gap = [&](double s) {
         const auto [p, q] = points(s);
-        if (const double d = std::hypot(p.x - q.x, p.y - q.y); d < best) best = d, best_s = s;
+        return std::hypot(p.x - q.x, p.y - q.y);
+      };
+      double at_s = 0;
+      if (cert && cert->witness_s) {
+        at_s = *cert->witness_s;
+      } else {
+        const double common = std::min(a->length(), b->length());
+        for (int k = 1; k <= 2000; ++k)
+          if (gap(common * k / 2000) < gap(at_s)) at_s = common * k / 2000;
       }
-      const auto [p, q] = points(best_s);
+      const auto [p, q] = points(at_s);
       axes.polyline({p, q}, Stroke{kViolation, 1.2, {3, 3}});
       axes.marker(p, render::Marker::dot, kViolation, 7);
       axes.marker(q, render::Marker::dot, kViolation, 7);
-      axes.text({(p.x + q.x) / 2 + 8 * unit, (p.y + q.y) / 2}, "closest approach " + format("%.3f", best) +
-                " at s = " + format("%.2f", best_s), kViolation, 12);
+      // Two lines beside the midpoint, towards the scene's middle (text is clipped at the frame).
+      const Point mid{(p.x + q.x) / 2, (p.y + q.y) / 2};
+      const bool right_half = mid.x > (bounds.xmin + bounds.xmax) / 2;
+      const double dx = right_half ? -8 * unit : 8 * unit;
+      const render::Anchor anchor = right_half ? render::Anchor::right : render::Anchor::left;
+      axes.text({mid.x + dx, mid.y + 26 * unit}, "closest approach " + format("%.3f", gap(at_s)) + " at s = " + format("%.2f", at_s),
+                kViolation, 12, anchor);
+      if (cert)
+        axes.text({mid.x + dx, mid.y + 10 * unit},
+                  cert->certified ? "separation certified ≥ " + format("%.3f", cert->lower)
+                                  : "separation certified ≤ " + format("%.3f", cert->upper),
+                  kViolation, 12, anchor);
     }
   }
 
@@ -362,7 +378,7 @@ DrawnFigure draw_profiles(const Scenario& scenario, const std::vector<UavReport>
     double s_max = 1e-9, k_max = 0, c_min = 0, c_max = 0, d_max = 0;
     std::set<double> rhos, margins;
     for (std::size_t i : members) {
-      s_max = std::max(s_max, paths[i].length);
+      s_max = std::max(s_max, paths[i].length());
       if (const UavSpec* spec = spec_of(scenario, uavs[i].id)) {
         rhos.insert(spec->min_turn_radius);
         margins.insert(spec->safety_margin);
@@ -405,7 +421,7 @@ DrawnFigure draw_profiles(const Scenario& scenario, const std::vector<UavReport>
       const Path& path = paths[i];
       for (std::size_t k = 0; k < path.segments.size(); ++k) {
         const PHQuintic<double>& seg = path.segments[k];
-        const double s0 = path.start_length[k];
+        const double s0 = path.along.segment_start(k);
         kappa.curve([&seg, s0, k_max](double t) {
           return Point{s0 + seg.arc_length(t), std::clamp(seg.curvature(t), -k_max, k_max)};
         }, 0, 1, solid(colour, 2.0));
@@ -424,12 +440,17 @@ DrawnFigure draw_profiles(const Scenario& scenario, const std::vector<UavReport>
   return drawn;
 }
 
+std::optional<SeparationMark> separation_mark(const PlanReport& report) {
+  if (!report.separation_pair) return std::nullopt;
+  return SeparationMark{report.separation_pair->first, report.separation_pair->second, report.separation};
+}
+
 std::vector<std::pair<std::string, std::string>> compose_figures(const Scenario& scenario, const PlanReport& report) {
   std::string title = scenario.name + " - " + report.mode.value_or("plan") + " mode, " + report.status;
   if (report.common_length) title += ", common length " + format("%.4f", *report.common_length);
   SceneOptions options;
   options.title = title;
-  options.separation = report.separation_pair;
+  options.separation = separation_mark(report);
   return {{"plan.png", render::encode_png(draw_scene(scenario, report.uavs, options).image)},
           {"profiles.png", render::encode_png(draw_profiles(scenario, report.uavs, title).image)}};
 }

@@ -21,6 +21,15 @@ inline constexpr render::Rgba kViolation{0, 0, 0, 255};
 // Path colour of the i-th UAV: ten distinguishable hues, then evenly spread hues.
 render::Rgba uav_colour(std::size_t i);
 
+// The fleet's tightest pair and its separation certificate (when the report has one).
+struct SeparationMark {
+  std::string first, second;
+  std::optional<SeparationCertificate> certificate;
+};
+
+// A plan's tightest pair (none when the report names none).
+std::optional<SeparationMark> separation_mark(const PlanReport& report);
+
 struct SceneOptions {
   std::string title;
   bool offsets = true;          // r +- d_s N, dashed
@@ -28,8 +37,9 @@ struct SceneOptions {
   bool closest_approach = true; // where each certificate's minimum is attained
   // Shown after each UAV's length in the legend, e.g. "(paper 42.57)"; indexed like the UAVs.
   std::vector<std::string> legend_notes;
-  // The pair of UAVs whose separation is tightest: their closest approach at equal arc length.
-  std::optional<std::pair<std::string, std::string>> separation;
+  // Its closest approach at equal arc length: at the certificate's witness when it has one,
+  // else sampled; labelled with the certificate's bound.
+  std::optional<SeparationMark> separation;
   int width = 1200, height = 900;
 };
 

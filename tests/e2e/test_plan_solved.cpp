@@ -79,6 +79,8 @@ TEST(PlanDefault, WritesToDotOutByDefault) {
   ASSERT_EQ(r.code, 0) << r.describe();
   EXPECT_TRUE(fs::exists(dir / "out" / "report.json"));
   EXPECT_TRUE(fs::exists(dir / "out" / "scenario.json"));
+  for (const char* figure : {"plan.png", "profiles.png"})  // figures unless --no-figures
+    EXPECT_EQ(read_file(dir / "out" / figure).substr(0, 8), "\x89PNG\r\n\x1a\n") << figure;
   EXPECT_TRUE(r.err.empty()) << "--quiet still prints" << r.describe();
 }
 

@@ -104,7 +104,7 @@ class SceneTest : public ::testing::Test {
   static void SetUpTestSuite() {
     SceneOptions options;
     options.title = "test scene";
-    options.separation = optimal_plan().separation_pair;
+    options.separation = separation_mark(optimal_plan());
     drawn_ = new DrawnFigure(draw_scene(paper_scenario(), optimal_plan().uavs, options));
   }
   static void TearDownTestSuite() { delete drawn_; }
@@ -244,7 +244,7 @@ TEST_F(SceneTest, LegendHoldsText) {
 TEST_F(SceneTest, SecondRenderGivesTheSameBytes) {
   SceneOptions options;
   options.title = "test scene";
-  options.separation = optimal_plan().separation_pair;
+  options.separation = separation_mark(optimal_plan());
   const std::string again = render::encode_png(draw_scene(paper_scenario(), optimal_plan().uavs, options).image);
   EXPECT_EQ(again, render::encode_png(image()));
 }
