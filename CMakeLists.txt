@@ -43,8 +43,9 @@ configure_file(kernel/version.h.in ${PHPLAN_GENERATED_INCLUDE}/phplan/version.h 
 install(FILES ${PHPLAN_GENERATED_INCLUDE}/phplan/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phplan)
 function(phplan_public_headers)
   foreach(header IN LISTS ARGN)
-    file(CONFIGURE OUTPUT ${PHPLAN_GENERATED_INCLUDE}/phplan/${header}
-         CONTENT "// Generated: the build tree's <phplan/${header}>.\n#include \"${CMAKE_CURRENT_SOURCE_DIR}/${header}\"\n")
+    get_filename_component(name ${header} NAME)  # installed flat: <phplan/name.h>
+    file(CONFIGURE OUTPUT ${PHPLAN_GENERATED_INCLUDE}/phplan/${name}
+         CONTENT "// Generated: the build tree's <phplan/${name}>.\n#include \"${CMAKE_CURRENT_SOURCE_DIR}/${header}\"\n")
     install(FILES ${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/phplan)
   endforeach()
 endfunction()
@@ -52,6 +53,7 @@ endfunction()
 add_subdirectory(kernel)
 add_subdirectory(planner)
 add_subdirectory(render)
+add_subdirectory(app)
 if(PHPLAN_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPHPLAN_BUILD_TESTS=OFF >/dev/null
 cmake --build build -j"$(nproc)" --target phplan
-./build/planner/phplan plan "$@"
+./build/app/phplan plan "$@"

@@ -16,8 +16,8 @@ if(PHPLAN_FUZZ)
   # The reader's source is compiled into the fuzzer itself, instrumented and sanitized with it,
   # so the libraries of the other targets stay as in a normal build. It needs nothing else of
   # the planner or the kernel but their headers.
-  add_executable(scenario_fuzzer scenario_fuzzer.cpp ${PROJECT_SOURCE_DIR}/planner/scenario.cpp)
-  target_include_directories(scenario_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/planner ${PROJECT_SOURCE_DIR}/kernel)
+  add_executable(scenario_fuzzer scenario_fuzzer.cpp ${PROJECT_SOURCE_DIR}/planner/io/scenario.cpp)
+  target_include_directories(scenario_fuzzer PRIVATE ${PROJECT_SOURCE_DIR}/planner/io ${PROJECT_SOURCE_DIR}/kernel)
   target_link_libraries(scenario_fuzzer PRIVATE CGAL::CGAL PkgConfig::GMPXX PkgConfig::MPFR nlohmann_json::nlohmann_json)
   set(sanitize -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_compile_options(scenario_fuzzer PRIVATE ${sanitize} -fno-omit-frame-pointer -g)

@@ -14,7 +14,7 @@ using nlohmann::json;
 const std::string kPlannerDir = std::string(PHPLAN_SOURCE_DIR) + "/planner";
 
 // The example of the spec (/work/shared/spec/scenario.md), which the tests mutate; kept here,
-// not taken from planner/default_scenario.json, which may change.
+// not taken from planner/io/default_scenario.json, which may change.
 const std::string kSpecExample = R"({
   "name": "two-uav-sample",
   "defaults": { "min_turn_radius": 3.0, "safety_margin": 3.01 },

@@ -69,7 +69,7 @@ ZoneList parse_zones(const nlohmann::json& zones);
 Scenario parse_scenario(const nlohmann::json& doc);
 // Reads, parses (duplicate keys are errors too) and validates a scenario file. Throws InputError.
 Scenario load_scenario(const std::string& path);
-// The built-in sample scenario (planner/default_scenario.json, embedded at configure time).
+// The built-in sample scenario (planner/io/default_scenario.json, embedded at configure time).
 std::string_view default_scenario_json();
 
 // A whole file's bytes. A missing or unreadable file is an InputError naming it.
