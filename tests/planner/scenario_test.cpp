@@ -11,7 +11,7 @@ namespace {
 
 using nlohmann::json;
 
-const std::string kPlannerDir = std::string(PHPLAN_SOURCE_DIR) + "/planner";
+const std::string kPlannerDir = std::string(PHPLAN_SOURCE_DIR) + "/planner/io";
 
 // The example of the spec (/work/shared/spec/scenario.md), which the tests mutate; kept here,
 // not taken from planner/io/default_scenario.json, which may change.
