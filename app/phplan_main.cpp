@@ -1,8 +1,9 @@
 // The phplan command line: `phplan plan` (the main job), `phplan verify` (re-check a plan
-// report), `phplan sweep` (plan a folder of scenarios), `phplan hermite` (inspect the kernel),
-// `phplan --version`. Exit codes: 0 success (solved, or every claim holds), 1 infeasible or a
-// claim does not hold, 2 bad input (nothing written), 3 the outputs could not be written; a
-// sweep's are in run_sweep_command.
+// report), `phplan sweep` (plan a folder of scenarios), `phplan zones` (ED-269 zones as
+// scenario zones), `phplan hermite` (inspect the kernel), `phplan --version`. Exit codes: 0
+// success (solved, or every claim holds), 1 infeasible or a claim does not hold, 2 bad input
+// (nothing written), 3 the outputs could not be written; a sweep's are in run_sweep_command.
+#include "ed269_zones.h"
 #include "hermite.h"
 #include "measures.h"
 #include "plan.h"
@@ -213,6 +214,31 @@ int run_sweep_command(const SweepCommand& cmd) {
   return c.error ? 3 : c.bad_input ? 2 : c.missing ? 1 : 0;
 }
 
+struct ZonesCommand {
+  std::string path, origin, output;  // output empty: stdout
+  double origin_altitude = 0;
+};
+
+int run_zones(const ZonesCommand& cmd) {
+  const auto lat_lon = numbers(cmd.origin, 2, "--origin");
+  try {
+    const LocalFrame frame(lat_lon[0], lat_lon[1]);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--origin", e.what());
+  }
+  if (!std::isfinite(cmd.origin_altitude)) throw InputError("--origin-altitude", "expected a finite number");
+  const ZoneImportOrigin origin{lat_lon[0], lat_lon[1], cmd.origin_altitude};
+  const auto zones = load_json_file(cmd.path, [&](const nlohmann::json& doc) { return import_ed269_zones(doc, origin); });
+  const std::string text = scenario_zones_json(zones).dump(2) + "\n";
+  if (cmd.output.empty()) {
+    std::cout << text;
+  } else {
+    write_text_file_atomically(cmd.output, text);
+    std::cerr << "phplan: wrote " << zones.size() << " zones into " << cmd.output << "\n";
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -263,6 +289,14 @@ int main(int argc, char** argv) {
   verify->add_option("REPORT", report_path, "plan report JSON")->required();
   verify->add_flag("--json", json, "print the per-UAV certificate objects as JSON");
 
+  CLI::App* zones = app.add_subcommand("zones", "ED-269 UAS zones (WGS 84) as scenario zones in a local frame, metres");
+  ZonesCommand zones_cmd;
+  zones->add_option("FILE", zones_cmd.path, "ED-269 JSON (an object with UASZoneList)")->required();
+  zones->add_option("--origin", zones_cmd.origin, "the local frame's origin LAT,LON (degrees, WGS 84)")->required();
+  zones->add_option("--origin-altitude", zones_cmd.origin_altitude,
+                    "altitude of the ground at the origin, metres above mean sea level (z = 0 there)");
+  zones->add_option("--output", zones_cmd.output, "write {\"zones\": [...]} to this file (default: stdout)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -272,6 +306,7 @@ int main(int argc, char** argv) {
     if (*plan) return run_plan(plan_cmd);
     if (*verify) return run_verify(scenario_path, report_path, json);
     if (*sweep) return run_sweep_command(sweep_cmd);
+    if (*zones) return run_zones(zones_cmd);
     HermiteData data;
     const bool vector_form = !p0.empty() || !p5.empty() || !d0.empty() || !d5.empty();
     const bool pose_form = !from.empty() || !to.empty() || c0 != 0 || c5 != 0;

@@ -16,6 +16,7 @@ add_library(phplan_planner STATIC
   io/report.cpp
   io/trajectory.cpp
   io/plan_output.cpp
+  io/ed269_zones.cpp
   route/via_route.cpp
   path/zone_index.cpp
   path/uav_problem.cpp
@@ -38,8 +39,11 @@ target_include_directories(phplan_planner
          $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/route> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/path>
          $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/fleet>)
 target_link_libraries(phplan_planner PUBLIC phplan_kernel nlohmann_json::nlohmann_json)
+# PROJ (ED-269 zone import) stays inside io/ed269_zones.cpp.
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
+target_link_libraries(phplan_planner PRIVATE PkgConfig::PROJ)
 install(TARGETS phplan_planner EXPORT phplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The public surface (docs/library.md); the planning internals (uav_problem.h, path_search.h,
 # zone_index.h, fleet_separation.h, common_length.h, plan_stages.h) stay private.
-phplan_public_headers(io/scenario.h io/report.h plan.h verify.h io/trajectory.h io/plan_output.h sweep.h)
+phplan_public_headers(io/scenario.h io/report.h io/ed269_zones.h plan.h verify.h io/trajectory.h io/plan_output.h sweep.h)
 

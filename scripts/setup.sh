@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev libosmesa6-dev
           libpng-dev libfreetype-dev fonts-dejavu-core nlohmann-json3-dev libcli11-dev
-          libgtest-dev libbenchmark-dev cmake make g++ pkg-config
+          libproj-dev libgtest-dev libbenchmark-dev cmake make g++ pkg-config
           pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib parallel)
 # command -> the package that provides it
 declare -A tools=([cmake]=cmake [ctest]=cmake [make]=make [g++]=g++ [pkg-config]=pkg-config

@@ -5,6 +5,8 @@ phplan_test(planner_report_test report_test.cpp LIBS phplan_planner)
 phplan_test(planner_verify_test verify_test.cpp LIBS phplan_planner)
 phplan_test(planner_plan_test plan_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_plan_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+phplan_test(planner_ed269_zones_test ed269_zones_test.cpp LIBS phplan_planner)
+target_compile_definitions(planner_ed269_zones_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The command line, end to end: exit codes 0 (claims hold), 1 (a claim fails), 2 (bad input).
 function(phplan_cli_test name code pattern)
@@ -47,3 +49,23 @@ phplan_plan_test(missing_scenario 2 NOTHING ARGS ${data}/no-such-scenario.json O
 phplan_plan_test(bad_mode 2 NOTHING ARGS --mode best)
 phplan_plan_test(bad_dt 2 NOTHING ARGS --dt 0 OUTPUT "--dt")
 phplan_plan_test(bad_speed 2 NOTHING ARGS --speed nan OUTPUT "--speed")
+
+# `phplan zones` end to end: the converted file, or on bad input exit 2 and no file.
+function(phplan_zones_test name code pattern file_pattern)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/zones-${name}/zones.json)
+  set(file_check)
+  if(NOT file_pattern STREQUAL "")
+    set(file_check "-DEXPECT_FILE_PATTERN=${file_pattern}")
+  endif()
+  add_test(NAME cli.zones.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:phplan>;zones;${ARGN}" -DOUT=${out} -DEXPECT_CODE=${code}
+                   "-DEXPECT_OUTPUT=${pattern}" ${file_check} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_zones.cmake)
+endfunction()
+phplan_zones_test(converts 0 "wrote 5 zones" "\"id\": \"CTR1\\.1\".*\"ceiling\": 1965\\.0"
+                  ${data}/ed269-zones.json --origin 48.85,2.35 --origin-altitude 35)
+phplan_zones_test(bad_zone 2 "UASZoneList\\[0\\]\\.restriction: expected one of" "" ${data}/ed269-bad-restriction.json --origin 48.85,2.35)
+phplan_zones_test(bad_origin 2 "--origin: latitude 95" "" ${data}/ed269-zones.json --origin 95,2.35)
+phplan_zones_test(origin_not_numbers 2 "--origin: expected 2" "" ${data}/ed269-zones.json --origin 48.85)
+phplan_zones_test(bad_altitude 2 "--origin-altitude" "" ${data}/ed269-zones.json --origin 48.85,2.35 --origin-altitude nan)
+phplan_zones_test(missing_origin 2 "--origin is required" "" ${data}/ed269-zones.json)
+phplan_zones_test(missing_file 2 "no-such-zones\\.json" "" ${data}/no-such-zones.json --origin 48.85,2.35)
