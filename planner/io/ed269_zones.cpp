@@ -93,8 +93,8 @@ double round_up(const Rational& q) {
 // The position [longitude, latitude] at path, projected; far positions are errors at path.
 Complex<double> position(const json& j, const std::string& path, const LocalFrame& frame) {
   const Complex<double> lon_lat = pair(j, path, "[longitude, latitude] (degrees)");
-  if (std::fabs(lon_lat.re) > 180) fail(element(path, 0), "a longitude in [-180, 180] (got " + number_text(lon_lat.re) + ")");
-  if (std::fabs(lon_lat.im) > 90) fail(element(path, 1), "a latitude in [-90, 90] (got " + number_text(lon_lat.im) + ")");
+  if (std::fabs(lon_lat.re) > 180) fail(element(path, 0), "expected a longitude in [-180, 180] (got " + number_text(lon_lat.re) + ")");
+  if (std::fabs(lon_lat.im) > 90) fail(element(path, 1), "expected a latitude in [-90, 90] (got " + number_text(lon_lat.im) + ")");
   Complex<double> p;
   try {
     p = frame.east_north(lon_lat.re, lon_lat.im);
