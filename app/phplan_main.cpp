@@ -229,7 +229,7 @@ int run_zones(const ZonesCommand& cmd) {
   if (!std::isfinite(cmd.origin_altitude)) throw InputError("--origin-altitude", "expected a finite number");
   const ZoneImportOrigin origin{lat_lon[0], lat_lon[1], cmd.origin_altitude};
   const auto zones = load_json_file(cmd.path, [&](const nlohmann::json& doc) { return import_ed269_zones(doc, origin); });
-  const std::string text = scenario_zones_json(zones).dump(2) + "\n";
+  const std::string text = scenario_zones_text(zones);
   if (cmd.output.empty()) {
     std::cout << text;
   } else {

@@ -289,4 +289,11 @@ nlohmann::ordered_json scenario_zones_json(const std::vector<ImportedZone>& zone
   return out;
 }
 
+std::string scenario_zones_text(const std::vector<ImportedZone>& zones) {
+  const nlohmann::ordered_json doc = scenario_zones_json(zones);
+  std::string text = "{\n  \"zones\": [";
+  for (std::size_t j = 0; j < doc["zones"].size(); ++j) text += (j ? ",\n    " : "\n    ") + doc["zones"][j].dump();
+  return text + (zones.empty() ? "]\n}\n" : "\n  ]\n}\n");
+}
+
 }  // namespace phplan

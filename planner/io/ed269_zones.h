@@ -65,5 +65,7 @@ std::vector<ImportedZone> import_ed269_zones(const nlohmann::json& doc, const Zo
 // The scenario's `zones` array for them (floor and ceiling only when finite), inside
 // { "zones": [...] }.
 nlohmann::ordered_json scenario_zones_json(const std::vector<ImportedZone>& zones);
+// The same as JSON text with one zone a line (what `phplan zones` writes), numbers round-trip.
+std::string scenario_zones_text(const std::vector<ImportedZone>& zones);
 
 }  // namespace phplan

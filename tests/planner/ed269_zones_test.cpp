@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -249,6 +250,11 @@ TEST(Ed269Import, ThePlanarPartIsAValidScenarioZoneList) {
   EXPECT_EQ(out["zones"][2].count("ceiling"), 0u);
   EXPECT_EQ(out["zones"][2]["floor"], *zones[2].floor);
   EXPECT_EQ(out["zones"][4].count("floor"), 0u);
+  // The text written is the same JSON, one zone a line.
+  const std::string text = scenario_zones_text(zones);
+  EXPECT_EQ(parse_json_text(text, "zones text"), json::parse(out.dump()));
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), static_cast<long>(zones.size() + 4));
+  EXPECT_EQ(parse_json_text(scenario_zones_text({}), "no zones"), json::parse(R"({"zones": []})"));
 }
 
 // A minimal valid document with one polygon zone; the error tests mutate it.
