@@ -4,6 +4,7 @@
 // so errors are the CLI's InputError messages. Planning, verification and the certificates run
 // with the GIL released, so Python threads can plan in parallel.
 #include <phplan/certificates.h>
+#include <phplan/ed269_zones.h>
 #include <phplan/hermite.h>
 #include <phplan/measures.h>
 #include <phplan/plan.h>
@@ -175,6 +176,14 @@ PYBIND11_MODULE(_phplan, m) {
     return json_loads(text);
   }, py::arg("scenario"), py::arg("report_text"), py::arg("source") = "(report)",
         "Re-checks a report (JSON text) against a scenario; `phplan verify --json`'s object as a dict.");
+
+  m.def("ed269_zones_json", [](const std::string& text, const std::string& source, double latitude, double longitude,
+                               double altitude) {
+    const ZoneImportOrigin origin{latitude, longitude, altitude};
+    const auto zones = load_json_text(text, source, [&](const nlohmann::json& doc) { return import_ed269_zones(doc, origin); });
+    return json_loads(scenario_zones_json(zones).dump());
+  }, py::arg("text"), py::arg("source"), py::arg("latitude"), py::arg("longitude"), py::arg("altitude") = 0.0,
+        "ED-269 zones (JSON text) as `phplan zones`' {\"zones\": [...]} dict; ValueError for an origin out of range.");
 
   py::class_<Curve>(m, "PHQuintic",
                     "A planar PH quintic, exactly its start point and preimage w0, w1, w2 (r' = w^2).")

@@ -36,7 +36,7 @@ from . import _phplan
 __all__ = [
     "ClearanceCertificate", "CurvatureCertificate", "HermiteBranches", "InputError", "PHQuintic",
     "Scenario", "SeparationCertificate", "Zones", "certify_clearance", "certify_curvature",
-    "certify_separation", "curves", "default_scenario", "hermite", "hermite_from_poses", "plan",
+    "certify_separation", "curves", "default_scenario", "ed269_zones", "hermite", "hermite_from_poses", "plan",
     "scenario", "segments", "verify",
 ]
 
@@ -69,6 +69,19 @@ def verify(scenario_source, report):
         source = os.fspath(report)
         text = _phplan.read_text_file(source)
     return _phplan.verify_json(scenario(scenario_source), text, source)
+
+
+def ed269_zones(source, origin, altitude=0.0):
+    """EUROCAE ED-269 UAS zones (a dict or a path) as scenario zones, `phplan zones`' output
+    {"zones": [...]}: origin = (latitude, longitude) of the local frame in WGS 84 degrees,
+    altitude = the ground's there in metres above mean sea level (docs/formats.md)."""
+    if isinstance(source, Mapping):
+        text, name = json.dumps(source), "(ED-269 dict)"
+    else:
+        name = os.fspath(source)
+        text = _phplan.read_text_file(name)
+    latitude, longitude = origin
+    return _phplan.ed269_zones_json(text, name, latitude, longitude, altitude)
 
 
 def certify_clearance(curve, zones, required, tolerance=1e-9):

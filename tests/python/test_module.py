@@ -246,3 +246,22 @@ def test_default_scenario_and_version():
     scenario = phplan.default_scenario()
     assert phplan.scenario(scenario).uav_ids == ["UAV1", "UAV2"]
     assert phplan.__version__.count(".") == 2
+
+
+def test_ed269_zones_are_the_cli_output(tmp_path):
+    zones_file = DATA / "ed269-zones.json"
+    out = tmp_path / "zones.json"
+    subprocess.run([PHPLAN, "zones", zones_file, "--origin", "48.85,2.35", "--origin-altitude", "35", "--output", out],
+                   check=True, capture_output=True)
+    converted = phplan.ed269_zones(zones_file, (48.85, 2.35), altitude=35)
+    assert converted == json.loads(out.read_text())
+    assert [z["id"] for z in converted["zones"]] == ["PRKSQ", "STADE", "CTR1.0", "CTR1.1", "NORTH"]
+    # A dict works too; its errors name the JSON path, an origin out of range is a ValueError.
+    document = json.loads(zones_file.read_text())
+    assert phplan.ed269_zones(document, (48.85, 2.35), 35) == converted
+    document["UASZoneList"][1]["geometry"][0]["horizontalProjection"]["radius"] = -1
+    with pytest.raises(phplan.InputError) as error:
+        phplan.ed269_zones(document, (48.85, 2.35))
+    assert error.value.json_path == "UASZoneList[1].geometry[0].horizontalProjection.radius"
+    with pytest.raises(ValueError, match="latitude"):
+        phplan.ed269_zones(zones_file, (91, 2.35))
