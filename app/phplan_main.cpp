@@ -228,13 +228,14 @@ int run_zones(const ZonesCommand& cmd) {
   }
   if (!std::isfinite(cmd.origin_altitude)) throw InputError("--origin-altitude", "expected a finite number");
   const ZoneImportOrigin origin{lat_lon[0], lat_lon[1], cmd.origin_altitude};
-  const auto zones = load_json_file(cmd.path, [&](const nlohmann::json& doc) { return import_ed269_zones(doc, origin); });
-  const std::string text = scenario_zones_text(zones);
+  const ZoneImport import = load_json_file(cmd.path, [&](const nlohmann::json& doc) { return import_ed269_zones(doc, origin); });
+  for (const std::string& w : import.warnings) std::cerr << "phplan: warning: " << cmd.path << ": " << w << "\n";
+  const std::string text = scenario_zones_text(import.zones);
   if (cmd.output.empty()) {
     std::cout << text;
   } else {
     write_text_file_atomically(cmd.output, text);
-    std::cerr << "phplan: wrote " << zones.size() << " zones into " << cmd.output << "\n";
+    std::cerr << "phplan: wrote " << import.zones.size() << " zones into " << cmd.output << "\n";
   }
   return 0;
 }

@@ -180,10 +180,10 @@ PYBIND11_MODULE(_phplan, m) {
   m.def("ed269_zones_json", [](const std::string& text, const std::string& source, double latitude, double longitude,
                                double altitude) {
     const ZoneImportOrigin origin{latitude, longitude, altitude};
-    const auto zones = load_json_text(text, source, [&](const nlohmann::json& doc) { return import_ed269_zones(doc, origin); });
-    return json_loads(scenario_zones_json(zones).dump());
+    const ZoneImport import = load_json_text(text, source, [&](const nlohmann::json& doc) { return import_ed269_zones(doc, origin); });
+    return py::make_tuple(json_loads(scenario_zones_json(import.zones).dump()), import.warnings);
   }, py::arg("text"), py::arg("source"), py::arg("latitude"), py::arg("longitude"), py::arg("altitude") = 0.0,
-        "ED-269 zones (JSON text) as `phplan zones`' {\"zones\": [...]} dict; ValueError for an origin out of range.");
+        "ED-269 zones (JSON text): (`phplan zones`' {\"zones\": [...]} dict, warnings); ValueError for an origin out of range.");
 
   py::class_<Curve>(m, "PHQuintic",
                     "A planar PH quintic, exactly its start point and preimage w0, w1, w2 (r' = w^2).")

@@ -4,7 +4,9 @@
 
 #include <proj.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace phplan {
@@ -118,7 +120,40 @@ std::string one_of(const json& j, const std::string& path, std::initializer_list
   fail(path, "expected one of " + list + " (got " + string_literal(s) + ")");
 }
 
-PolygonZone polygon(const json& projection, const std::string& path, const LocalFrame& frame) {
+// The distance from p to the segment [a, b].
+double distance_to_segment(const Complex<double>& p, const Complex<double>& a, const Complex<double>& b) {
+  const Complex<double> ab = b - a, ap = p - a;
+  const double t = norm2(ab) > 0 ? std::clamp(dot(ap, ab) / norm2(ab), 0.0, 1.0) : 0.0;
+  const Complex<double> q = a + t * ab;
+  return std::hypot(p.re - q.re, p.im - q.im);
+}
+
+std::string metres_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, v < 10 ? "%.2f m" : "%.0f m", v);
+  return buf;
+}
+
+// Warns where the two readings of an edge differ: straight in the frame (close to the
+// geodesic) and straight in longitude and latitude (RFC 7946), compared at the edge's middle.
+void warn_about_edges(const json& ring, const std::string& ring_path, const PolygonZone& zone, const LocalFrame& frame,
+                      std::vector<std::string>& warnings) {
+  const std::size_t n = zone.vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Complex<double> a = zone.vertices[i], b = zone.vertices[(i + 1) % n];
+    const double lon = (ring[i][0].get<double>() + ring[i + 1][0].get<double>()) / 2;
+    const double lat = (ring[i][1].get<double>() + ring[i + 1][1].get<double>()) / 2;
+    const double gap = distance_to_segment(frame.east_north(lon, lat), a, b);
+    if (gap > kEdgeReadingsWarning)
+      warnings.push_back(element(ring_path, i) + ": the edge to the next position (" +
+                         metres_text(std::hypot(b.re - a.re, b.im - a.im)) + ") is straight in the local frame; read as a " +
+                         "straight line in longitude and latitude (GeoJSON) its middle would be " + metres_text(gap) +
+                         " away. Insert positions along it if that matters");
+  }
+}
+
+PolygonZone polygon(const json& projection, const std::string& path, const LocalFrame& frame,
+                    std::vector<std::string>& warnings) {
   const std::string coordinates = member(path, "coordinates");
   const json& rings = array(required(projection, path, "coordinates"), coordinates);
   if (rings.empty()) fail(coordinates, "a Polygon needs its outer ring (got no rings)");
@@ -132,6 +167,7 @@ PolygonZone polygon(const json& projection, const std::string& path, const Local
     fail(element(ring_path, ring.size() - 1), "a linear ring ends where it starts (GeoJSON): expected the first position again");
   PolygonZone zone;
   for (std::size_t i = 0; i + 1 < ring.size(); ++i) zone.vertices.push_back(position(ring[i], element(ring_path, i), frame));
+  warn_about_edges(ring, ring_path, zone, frame, warnings);
   return zone;
 }
 
@@ -179,7 +215,8 @@ Limit limit(const json& geometry, const std::string& path, const char* key, cons
   return out;
 }
 
-ImportedZone geometry_zone(const json& geometry, const std::string& path, const LocalFrame& frame, double origin_altitude) {
+ImportedZone geometry_zone(const json& geometry, const std::string& path, const LocalFrame& frame, double origin_altitude,
+                           std::vector<std::string>& warnings) {
   object(geometry, path);
   only_keys(geometry, path, {"uomDimensions", "lowerLimit", "lowerVerticalReference", "upperLimit", "upperVerticalReference",
                              "horizontalProjection"});
@@ -200,7 +237,7 @@ ImportedZone geometry_zone(const json& geometry, const std::string& path, const 
   const std::string type = one_of(required(projection, hp, "type"), member(hp, "type"), {"Polygon", "Circle"});
   if (type == "Polygon") {
     only_keys(projection, hp, {"type", "coordinates"});
-    out.zone = polygon(projection, hp, frame);
+    out.zone = polygon(projection, hp, frame, warnings);
   } else {
     only_keys(projection, hp, {"type", "center", "radius"});
     out.zone = circle(projection, hp, frame, out.given_radius);
@@ -241,12 +278,13 @@ nlohmann::ordered_json planar_json(const ImportedZone& z) {
 
 }  // namespace
 
-std::vector<ImportedZone> import_ed269_zones(const json& doc, const ZoneImportOrigin& origin) {
+ZoneImport import_ed269_zones(const json& doc, const ZoneImportOrigin& origin) {
   if (!std::isfinite(origin.altitude_m)) throw std::invalid_argument("the origin's altitude must be a finite number");
   const LocalFrame frame(origin.latitude_deg, origin.longitude_deg);
   object(doc, "");
   const json& list = array(required(doc, "", "UASZoneList"), "UASZoneList");
-  std::vector<ImportedZone> zones;
+  ZoneImport result;
+  std::vector<ImportedZone>& zones = result.zones;
   std::vector<std::string> identifier_paths;  // per output zone
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string p = element("UASZoneList", i);
@@ -260,7 +298,7 @@ std::vector<ImportedZone> import_ed269_zones(const json& doc, const ZoneImportOr
     const json& geometries = array(required(uas_zone, p, "geometry"), gp);
     if (geometries.empty()) fail(gp, "a UAS zone needs at least one geometry");
     for (std::size_t k = 0; k < geometries.size(); ++k) {
-      ImportedZone z = geometry_zone(geometries[k], element(gp, k), frame, origin.altitude_m);
+      ImportedZone z = geometry_zone(geometries[k], element(gp, k), frame, origin.altitude_m, result.warnings);
       z.id = geometries.size() == 1 ? identifier : identifier + "." + std::to_string(k);
       z.restriction = restriction;
       zones.push_back(std::move(z));
@@ -274,7 +312,7 @@ std::vector<ImportedZone> import_ed269_zones(const json& doc, const ZoneImportOr
   } catch (const InputError& e) {
     fail_at_source(e, zones, identifier_paths);
   }
-  return zones;
+  return result;
 }
 
 nlohmann::ordered_json scenario_zones_json(const std::vector<ImportedZone>& zones) {

@@ -56,11 +56,20 @@ struct ImportedZone {
   double given_radius = 0;  // a Circle's radius as given (metres); zone's radius bounds its image
 };
 
-// Converts an ED-269 document (an object with `UASZoneList`) into scenario zones, in document
-// order. Every zone passes parse_zones' checks. Bad input is an InputError naming the JSON path
-// of the offending value, e.g. "UASZoneList[2].geometry[0].horizontalProjection.coordinates[0]:
-// ...". Throws std::invalid_argument for an origin out of range.
-std::vector<ImportedZone> import_ed269_zones(const nlohmann::json& doc, const ZoneImportOrigin& origin);
+struct ZoneImport {
+  std::vector<ImportedZone> zones;    // in document order
+  std::vector<std::string> warnings;  // accepted but worth a look, each naming its JSON path
+};
+
+// A polygon edge whose straight line in longitude and latitude (GeoJSON's reading) leaves the
+// frame's straight edge by more than this (metres, at the edge's middle) is warned about.
+inline constexpr double kEdgeReadingsWarning = 1.0;
+
+// Converts an ED-269 document (an object with `UASZoneList`) into scenario zones. Every zone
+// passes parse_zones' checks. Bad input is an InputError naming the JSON path of the offending
+// value, e.g. "UASZoneList[2].geometry[0].horizontalProjection.coordinates[0]: ...". Throws
+// std::invalid_argument for an origin out of range.
+ZoneImport import_ed269_zones(const nlohmann::json& doc, const ZoneImportOrigin& origin);
 
 // The scenario's `zones` array for them (floor and ceiling only when finite), inside
 // { "zones": [...] }.

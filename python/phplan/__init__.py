@@ -14,6 +14,7 @@ the certificates release the GIL. README.md ("Use phplan from Python") and docs/
 
 import json
 import os
+import warnings
 from collections.abc import Mapping
 
 from ._phplan import (
@@ -74,14 +75,18 @@ def verify(scenario_source, report):
 def ed269_zones(source, origin, altitude=0.0):
     """EUROCAE ED-269 UAS zones (a dict or a path) as scenario zones, `phplan zones`' output
     {"zones": [...]}: origin = (latitude, longitude) of the local frame in WGS 84 degrees,
-    altitude = the ground's there in metres above mean sea level (docs/formats.md)."""
+    altitude = the ground's there in metres above mean sea level (docs/formats.md). The CLI's
+    warnings (edges whose GeoJSON reading differs) are issued with warnings.warn."""
     if isinstance(source, Mapping):
         text, name = json.dumps(source), "(ED-269 dict)"
     else:
         name = os.fspath(source)
         text = _phplan.read_text_file(name)
     latitude, longitude = origin
-    return _phplan.ed269_zones_json(text, name, latitude, longitude, altitude)
+    zones, notes = _phplan.ed269_zones_json(text, name, latitude, longitude, altitude)
+    for note in notes:
+        warnings.warn(f"{name}: {note}", stacklevel=2)
+    return zones
 
 
 def certify_clearance(curve, zones, required, tolerance=1e-9):

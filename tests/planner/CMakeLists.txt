@@ -61,7 +61,7 @@ function(phplan_zones_test name code pattern file_pattern)
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:phplan>;zones;${ARGN}" -DOUT=${out} -DEXPECT_CODE=${code}
                    "-DEXPECT_OUTPUT=${pattern}" ${file_check} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_zones.cmake)
 endfunction()
-phplan_zones_test(converts 0 "wrote 5 zones" "\"id\":\"CTR1\\.1\".*\"ceiling\":1965\\.0"
+phplan_zones_test(converts 0 "warning: .*coordinates\\[0\\]\\[0\\]: the edge .*wrote 5 zones" "\"id\":\"CTR1\\.1\".*\"ceiling\":1965\\.0"
                   ${data}/ed269-zones.json --origin 48.85,2.35 --origin-altitude 35)
 phplan_zones_test(bad_zone 2 "UASZoneList\\[0\\]\\.restriction: expected one of" "" ${data}/ed269-bad-restriction.json --origin 48.85,2.35)
 phplan_zones_test(bad_origin 2 "--origin: latitude 95" "" ${data}/ed269-zones.json --origin 95,2.35)

@@ -153,7 +153,7 @@ TEST(LocalFrame, ScaleBoundIsTheComparisonSphereAndAnUpperBound) {
 }
 
 std::vector<ImportedZone> import_file(double altitude = 35) {
-  return load_json_file(kData, [&](const json& doc) { return import_ed269_zones(doc, {48.85, 2.35, altitude}); });
+  return load_json_file(kData, [&](const json& doc) { return import_ed269_zones(doc, {48.85, 2.35, altitude}); }).zones;
 }
 
 // The binary64 that `value` was rounded to lies on the stated side of the exact rational, within an ulp.
@@ -203,6 +203,22 @@ TEST(Ed269Import, TheTestFileConvertsZoneByZone) {
   const auto higher = import_file(135);
   EXPECT_EQ(higher[3].floor, 150.0);
   EXPECT_EQ(higher[3].ceiling, 1865.0);
+}
+
+TEST(Ed269Import, WarnsWhereAnEdgeReadInLongitudeAndLatitudeWouldBowOut) {
+  const ZoneImport import =
+      load_json_file(kData, [](const json& doc) { return import_ed269_zones(doc, {48.85, 2.35, 0}); });
+  // Only CTR1.0's southern edge, 0.1 degrees along the parallel 48.8 N, bows out by > 1 m.
+  ASSERT_EQ(import.warnings.size(), 1u);
+  const std::string& w = import.warnings[0];
+  EXPECT_EQ(w.rfind("UASZoneList[2].geometry[0].horizontalProjection.coordinates[0][0]: ", 0), 0u) << w;
+  // The parallel's middle lies south of the great circle through the edge's ends, whose middle
+  // is at tan(lat_m) = tan(48.8) / cos(0.05 degrees) on the sphere: about a metre.
+  const Real lat_m = std::atan(std::tan(48.8L * kDeg) / std::cos(0.05L * kDeg)) / kDeg;
+  const double expected = static_cast<double>(meridian_arc(48.8L, lat_m));
+  const std::size_t at = w.find("would be ");
+  ASSERT_NE(at, std::string::npos) << w;
+  EXPECT_NEAR(std::stod(w.substr(at + 9)), expected, 0.05 * expected) << w;
 }
 
 TEST(Ed269Import, CirclesBecomeDiscsThatContainTheGeodesicCircle) {
@@ -277,7 +293,7 @@ void expect_error(const json& doc, const std::string& path, const std::string& d
 }
 
 TEST(Ed269Import, BadInputNamesTheOffendingValue) {
-  ASSERT_EQ(import_ed269_zones(document(), {48.85, 2.35, 0}).size(), 1u);
+  ASSERT_EQ(import_ed269_zones(document(), {48.85, 2.35, 0}).zones.size(), 1u);
   const std::string g = "UASZoneList[0].geometry[0]";
   const std::string hp = g + ".horizontalProjection";
   const json::json_pointer geometry("/UASZoneList/0/geometry/0"), projection("/UASZoneList/0/geometry/0/horizontalProjection");

@@ -253,12 +253,14 @@ def test_ed269_zones_are_the_cli_output(tmp_path):
     out = tmp_path / "zones.json"
     subprocess.run([PHPLAN, "zones", zones_file, "--origin", "48.85,2.35", "--origin-altitude", "35", "--output", out],
                    check=True, capture_output=True)
-    converted = phplan.ed269_zones(zones_file, (48.85, 2.35), altitude=35)
+    with pytest.warns(UserWarning, match=r"UASZoneList\[2\]\.geometry\[0\]\.horizontalProjection\.coordinates\[0\]\[0\]"):
+        converted = phplan.ed269_zones(zones_file, (48.85, 2.35), altitude=35)
     assert converted == json.loads(out.read_text())
     assert [z["id"] for z in converted["zones"]] == ["PRKSQ", "STADE", "CTR1.0", "CTR1.1", "NORTH"]
     # A dict works too; its errors name the JSON path, an origin out of range is a ValueError.
     document = json.loads(zones_file.read_text())
-    assert phplan.ed269_zones(document, (48.85, 2.35), 35) == converted
+    with pytest.warns(UserWarning):
+        assert phplan.ed269_zones(document, (48.85, 2.35), 35) == converted
     document["UASZoneList"][1]["geometry"][0]["horizontalProjection"]["radius"] = -1
     with pytest.raises(phplan.InputError) as error:
         phplan.ed269_zones(document, (48.85, 2.35))
