@@ -10,7 +10,8 @@ add_library(phplan_kernel STATIC
   clearance_certificate.cpp
   separation_certificate.cpp
   paper_offset_test.cpp
-  ph_chain.cpp)
+  ph_chain.cpp
+  spatial_certificates.cpp)
 add_library(phplan::kernel ALIAS phplan_kernel)
 # Position-independent: it is linked into the Python module (and may be into users' shared
 # libraries).

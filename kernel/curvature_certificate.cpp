@@ -1,4 +1,5 @@
 #include "certificates.h"
+#include "curvature_limit.h"
 #include "measures.h"
 #include "nonnegativity.h"
 #include "real_roots.h"
@@ -134,22 +135,7 @@ CurvatureCertificate certify_curvature(const PHQuintic<double>& curve, double ka
     c.lower = std::max({c.lower, upper, abs_curvature_lower(curve, t_local), abs_curvature_lower(curve, w)});
   }
   c.upper = upper;
-  if (kappa_max >= c.upper) {
-    c.certified = true;
-    return c;
-  }
-  // Decide the bound as stated (exactly if need be); a failure brings a proven witness.
-  const Decision d = decide(curve, kappa_max);
-  c.nodes += d.nodes;
-  c.exact_fallback = c.exact_fallback || d.exact;
-  c.certified = d.holds;
-  if (d.holds) {
-    c.upper = kappa_max;
-  } else {
-    c.lower = std::max(c.lower, kappa_max);
-    c.witness_t = d.witness_t;
-    c.witness_exact = d.witness_exact;
-  }
+  settle_curvature_limit(c, kappa_max, [&](double K) { return decide(curve, K); });
   return c;
 }
 

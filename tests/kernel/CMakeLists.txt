@@ -7,4 +7,6 @@ phplan_test(kernel_tests
   certificates_test.cpp
   dubins_test.cpp
   ph_chain_test.cpp
+  spatial_ph_quintic_test.cpp
+  spatial_certificates_test.cpp
   LIBS phplan_kernel)
