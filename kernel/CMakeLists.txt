@@ -11,7 +11,9 @@ add_library(phplan_kernel STATIC
   separation_certificate.cpp
   paper_offset_test.cpp
   ph_chain.cpp
-  spatial_certificates.cpp)
+  spatial_certificates.cpp
+  spatial_hermite.cpp
+  spatial_chain.cpp)
 add_library(phplan::kernel ALIAS phplan_kernel)
 # Position-independent: it is linked into the Python module (and may be into users' shared
 # libraries).

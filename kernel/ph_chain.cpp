@@ -1,5 +1,7 @@
 #include "ph_chain.h"
 
+#include "chain_combine.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -84,33 +86,6 @@ ChainArcLength::Location ChainArcLength::locate(double s) const {
   const double local = std::clamp(s - offsets_[k], 0.0, inverse.length());
   return {k, inverse(local)};
 }
-
-namespace {
-
-// What curvature and clearance combine alike: certified when every segment is, nodes and the
-// exact fallback summed, and the reported segment: the first with a proven violation, else the
-// first failing, else `extreme` (its witness is the path's).
-template <class Certificate>
-Certificate combined(std::span<const Certificate> segments, std::size_t extreme) {
-  Certificate out;
-  out.certified = true;
-  std::optional<std::size_t> failing;
-  for (std::size_t k = 0; k < segments.size(); ++k) {
-    const Certificate& s = segments[k];
-    out.nodes += s.nodes;
-    out.exact_fallback = out.exact_fallback || s.exact_fallback;
-    if (!s.certified && (!failing || (s.witness_t && !segments[*failing].witness_t))) failing = k;
-    out.certified = out.certified && s.certified;
-  }
-  out.segment = static_cast<int>(failing.value_or(extreme));
-  if (failing) {
-    out.witness_t = segments[*failing].witness_t;
-    out.witness_exact = segments[*failing].witness_exact;
-  }
-  return out;
-}
-
-}  // namespace
 
 CurvatureCertificate combine_curvature(std::span<const CurvatureCertificate> segments) {
   if (segments.empty()) throw std::invalid_argument("chain: expected at least one segment");

@@ -32,6 +32,7 @@ struct ClimbCertificate {
   bool cusp = false;       // the preimage vanishes on [0, 1]: gamma is undefined there
   long nodes = 0;
   bool exact_fallback = false;
+  std::optional<int> segment;  // a chain's combined certificate (spatial_chain.h), as for curvature
 };
 
 // Limits in (0, 90) degrees, else std::invalid_argument. sin of the limits is enclosed by

@@ -9,4 +9,6 @@ phplan_test(kernel_tests
   ph_chain_test.cpp
   spatial_ph_quintic_test.cpp
   spatial_certificates_test.cpp
+  spatial_hermite_test.cpp
+  spatial_chain_test.cpp
   LIBS phplan_kernel)
