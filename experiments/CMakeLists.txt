@@ -3,6 +3,8 @@ add_executable(bench_hermite bench_hermite.cpp)
 target_link_libraries(bench_hermite PRIVATE phplan_kernel benchmark::benchmark)
 add_executable(bench_certificates bench_certificates.cpp)
 target_link_libraries(bench_certificates PRIVATE phplan_kernel benchmark::benchmark)
+add_executable(bench_spatial bench_spatial.cpp)
+target_link_libraries(bench_spatial PRIVATE phplan_kernel benchmark::benchmark)
 add_executable(bench_plan bench_plan.cpp)
 target_link_libraries(bench_plan PRIVATE phplan_planner benchmark::benchmark)
 # CGAL's Bézier arrangement traits need its CORE number types (header-only in CGAL 5.5, on GMP).

@@ -11,12 +11,14 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
 #include <cfloat>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 namespace phplan {
 namespace {
@@ -33,12 +35,37 @@ SpatialI restricted(const SpatialI& c, double a, double b) {
   return SpatialI({}, q(0), q(1), q(2));
 }
 
+// sigma > 0 on [0, 1] shown cheaply: by a component of one sign, else by interval Bernstein
+// coefficients of sigma on up to 32 pieces (those of a positive sigma may be negative on the
+// whole of [0, 1]). false: undecided.
+bool sigma_positive(const SpatialPHQuintic<double>& curve) {
+  // A cusp needs every component to vanish: one of one sign throughout (all three Bernstein
+  // coefficients strictly of one sign) excludes it.
+  const auto& A = curve.preimage();
+  const auto definite = [&](auto part) {
+    const double p0 = part(A[0]), p1 = part(A[1]), p2 = part(A[2]);
+    return (p0 > 0 && p1 > 0 && p2 > 0) || (p0 < 0 && p1 < 0 && p2 < 0);
+  };
+  if (definite([](const Quaternion<double>& q) { return q.a; }) || definite([](const Quaternion<double>& q) { return q.x; }) ||
+      definite([](const Quaternion<double>& q) { return q.y; }) || definite([](const Quaternion<double>& q) { return q.z; }))
+    return true;
+  CGAL::Protect_FPU_rounding<true> upward;
+  std::vector<std::pair<Bernstein<Interval>, int>> stack{{curve.convert<Interval>().sigma(), 0}};
+  while (!stack.empty()) {
+    auto [s, depth] = std::move(stack.back());
+    stack.pop_back();
+    if (s.range().first.inf() > 0) continue;
+    if (depth == 5 || !(s[0].inf() > 0 && s[s.degree()].inf() > 0)) return false;
+    auto [left, right] = s.split(Interval(0.5));
+    stack.push_back({std::move(left), depth + 1});
+    stack.push_back({std::move(right), depth + 1});
+  }
+  return true;
+}
+
 // A parameter in [0, 1] where all four components of A vanish, if any.
 std::optional<double> cusp_parameter(const SpatialPHQuintic<double>& curve) {
-  {
-    CGAL::Protect_FPU_rounding<true> upward;
-    if (curve.convert<Interval>().sigma().range().first.inf() > 0) return std::nullopt;
-  }
+  if (sigma_positive(curve)) return std::nullopt;
   RationalPolynomial g;
   for (const auto& comp : curve.convert<Rational>().components()) g = gcd(g, comp.to_power());
   if (g.size() <= 1) return std::nullopt;
@@ -98,6 +125,40 @@ Bernstein<T> curvature_bound_polynomial(const SpatialPHQuintic<T>& c, const T& k
   return k2 * (s2 * s2) - rho_scale * c.rho().elevate(12);
 }
 
+// The same in intervals without the generic products' allocations: in the scaled Bernstein
+// basis (coefficient k times C(n, k)) a product is a plain convolution and elevation by r a
+// convolution with C(r, j).
+template <std::size_t M, std::size_t N>
+std::array<Interval, M + N - 1> convolve(const std::array<Interval, M>& p, const std::array<Interval, N>& q) {
+  std::array<Interval, M + N - 1> r;
+  r.fill(Interval(0));
+  for (std::size_t i = 0; i < M; ++i)
+    for (std::size_t j = 0; j < N; ++j) r[i + j] += p[i] * q[j];
+  return r;
+}
+template <std::size_t N>
+std::array<Interval, N> scaled(const Bernstein<Interval>& b) {
+  std::array<Interval, N> out;
+  for (std::size_t k = 0; k < N; ++k) out[k] = Interval(double(binomial(N - 1, k))) * b[k];
+  return out;
+}
+Bernstein<Interval> curvature_bound_polynomial(const SpatialI& c, const Interval& k2, const Interval& rho_scale) {
+  const auto s = scaled<5>(c.sigma());
+  const auto s2 = convolve(s, s);
+  const auto s4 = convolve(s2, s2);
+  const auto [by, bz] = c.curvature_components();
+  const auto y = scaled<3>(by), z = scaled<3>(bz);
+  const auto yy = convolve(y, y), zz = convolve(z, z);
+  std::array<Interval, 5> rho;
+  for (int k = 0; k < 5; ++k) rho[k] = Interval(4) * rho_scale * (yy[k] + zz[k]);
+  std::array<Interval, 13> elevation;
+  for (int j = 0; j <= 12; ++j) elevation[j] = Interval(double(binomial(12, j)));
+  const auto rho16 = convolve(rho, elevation);
+  std::vector<Interval> f(17);
+  for (int k = 0; k <= 16; ++k) f[k] = (k2 * s4[k] - rho16[k]) / Interval(double(binomial(16, k)));
+  return Bernstein<Interval>(std::move(f));
+}
+
 Decision decide_curvature_bound(const SpatialPHQuintic<double>& curve, double K) {
   CGAL::Protect_FPU_rounding<true> upward;
   const SpatialI ci = curve.convert<Interval>();
@@ -124,19 +185,39 @@ double curvature_lower(const SpatialPHQuintic<double>& curve, double t) {
 // ---- flight-path angle -----------------------------------------------------------------------
 
 // Correctly rounded bounds lo <= sin(deg degrees) <= hi at `bits` of precision (equal when the
-// sine is exact, e.g. at 0, 30 and 90 degrees).
-std::pair<Rational, Rational> sin_degrees(double deg, mpfr_prec_t bits) {
+// sine is exact, e.g. at 0, 30 and 90 degrees), with their interval enclosures. A fleet's
+// certificates ask for the same few limits over and over: the last few are kept per thread.
+struct SineBounds {
+  Rational lo, hi;
+  Interval lo_interval, hi_interval;
+};
+const SineBounds& sin_degrees(double deg, mpfr_prec_t bits) {
+  struct Entry {
+    double deg;
+    mpfr_prec_t bits;
+    SineBounds bounds;
+  };
+  thread_local std::vector<Entry> recent;
+  for (const Entry& e : recent)
+    if (e.deg == deg && e.bits == bits) return e.bounds;
   mpfr_t x, r;
   mpfr_init2(x, 53);
   mpfr_init2(r, bits);
   mpfr_set_d(x, deg, MPFR_RNDN);
-  std::pair<Rational, Rational> out;
+  SineBounds b;
   mpfr_sinu(r, x, 360, MPFR_RNDD);
-  mpfr_get_q(out.first.get_mpq_t(), r);
+  mpfr_get_q(b.lo.get_mpq_t(), r);
   mpfr_sinu(r, x, 360, MPFR_RNDU);
-  mpfr_get_q(out.second.get_mpq_t(), r);
+  mpfr_get_q(b.hi.get_mpq_t(), r);
   mpfr_clears(x, r, static_cast<mpfr_ptr>(nullptr));
-  return out;
+  {
+    CGAL::Protect_FPU_rounding<true> upward;
+    b.lo_interval = to_interval(b.lo);
+    b.hi_interval = to_interval(b.hi);
+  }
+  if (recent.size() == 8) recent.erase(recent.begin());
+  recent.push_back({deg, bits, std::move(b)});
+  return recent.back().bounds;
 }
 
 // asin(s) in degrees, rounded down (dir < 0) or up (dir > 0) to binary64.
@@ -150,20 +231,25 @@ double asin_degrees(double s, int dir) {
   return v;
 }
 
-// S sigma - sign z' >= 0 on [0, 1], i.e. sign sin gamma <= S (sign +1: climb, -1: descent).
+// S sigma - sign z' >= 0 on [0, 1], i.e. sign sin gamma <= S (sign +1: climb, -1: descent):
+// one quadratic form in A (z' = 2 (x z - a y), polarised).
 template <class T>
 Bernstein<T> climb_bound_polynomial(const SpatialPHQuintic<T>& c, const T& S, int sign) {
-  const Bernstein<T> zp = c.hodograph()[2];
-  return S * c.sigma() - (sign > 0 ? zp : -zp);
+  const T sg = from_int<T>(sign);
+  return c.quadratic_form([&](const Quaternion<T>& p, const Quaternion<T>& q) {
+    return T(S * (p.a * q.a + p.x * q.x + p.y * q.y + p.z * q.z) - sg * (p.x * q.z + p.z * q.x - p.a * q.y - p.y * q.a));
+  });
 }
 
-Decision decide_sin_bound(const SpatialPHQuintic<double>& curve, const Rational& S, int sign) {
+Decision decide_sin_bound(const SpatialPHQuintic<double>& curve, const Rational& S, const Interval& si, int sign) {
   CGAL::Protect_FPU_rounding<true> upward;
   const SpatialI ci = curve.convert<Interval>();
-  const Interval si = to_interval(S);
   const auto exact_whole = [&] { return climb_bound_polynomial(curve.convert<Rational>(), S, sign); };
   const auto interval_on = [&](double a, double b) { return climb_bound_polynomial(restricted(ci, a, b), si, sign); };
   return from(prove_nonnegative(climb_bound_polynomial(ci, si, sign), exact_whole, 0, 1, interval_on));
+}
+Decision decide_sin_bound(const SpatialPHQuintic<double>& curve, double S, int sign) {
+  return decide_sin_bound(curve, Rational(S), Interval(S), sign);
 }
 
 // sign gamma <= limit_deg for all t: proven with a lower bound of sin(limit), disproven with an
@@ -175,13 +261,13 @@ struct LimitDecision {
 LimitDecision decide_limit(const SpatialPHQuintic<double>& curve, double limit_deg, int sign) {
   LimitDecision out;
   for (mpfr_prec_t bits : {64, 256, 2048}) {
-    const auto [lo, hi] = sin_degrees(limit_deg, bits);
-    Decision d = decide_sin_bound(curve, lo, sign);
+    const SineBounds& sine = sin_degrees(limit_deg, bits);
+    Decision d = decide_sin_bound(curve, sine.lo, sine.lo_interval, sign);
     out.detail.nodes += d.nodes;
     out.detail.exact = out.detail.exact || d.exact;
     if (d.holds) { out.holds = true; return out; }
-    if (hi != lo) {
-      d = decide_sin_bound(curve, hi, sign);
+    if (sine.hi != sine.lo) {
+      d = decide_sin_bound(curve, sine.hi, sine.hi_interval, sign);
       out.detail.nodes += d.nodes;
       out.detail.exact = out.detail.exact || d.exact;
     }
@@ -218,7 +304,7 @@ SinBracket bracket_sin(const SpatialPHQuintic<double>& curve, int sign, double t
     const double slack = std::sqrt(std::max(0.0, 1 - b.lower * b.lower));
     const double step = std::max(0.5 * tolerance * std::numbers::pi / 180 * slack, 4 * DBL_EPSILON);
     b.upper = std::min(1.0, b.lower + step);
-    const Decision d = decide_sin_bound(curve, Rational(b.upper), sign);
+    const Decision d = decide_sin_bound(curve, b.upper, sign);
     b.nodes += d.nodes;
     b.exact = b.exact || d.exact;
     if (d.holds || b.upper >= 1.0) return b;

@@ -101,14 +101,23 @@ class SpatialPHQuintic {
             Bernstein<T>({a_[0].y, a_[1].y, a_[2].y}), Bernstein<T>({a_[0].z, a_[1].z, a_[2].z})};
   }
 
+  // F(A(t), A(t)) for a symmetric bilinear form F, in Bernstein form: the coefficients of the
+  // product of two quadratics, F(A0, A0), F(A0, A1), (F(A0, A2) + 2 F(A1, A1)) / 3, F(A1, A2),
+  // F(A2, A2) (each component of r' is such a form, with F(P, Q) = the polarisation).
+  template <class F>
+  Bernstein<T> quadratic_form(const F& f) const {
+    return Bernstein<T>({f(a_[0], a_[0]), f(a_[0], a_[1]), T((f(a_[0], a_[2]) + T(2) * f(a_[1], a_[1])) / T(3)),
+                         f(a_[1], a_[2]), f(a_[2], a_[2])});
+  }
+
   // r' = A i A* as degree-4 Bernstein polynomials (x', y', z').
   std::array<Bernstein<T>, 3> hodograph() const {
-    const auto [a, x, y, z] = components();
-    return {a * a + x * x - y * y - z * z, T(2) * (a * z + x * y), T(2) * (x * z - a * y)};
+    return {quadratic_form([](const Q& p, const Q& q) { return T(p.a * q.a + p.x * q.x - p.y * q.y - p.z * q.z); }),
+            quadratic_form([](const Q& p, const Q& q) { return T(p.a * q.z + p.z * q.a + p.x * q.y + p.y * q.x); }),
+            quadratic_form([](const Q& p, const Q& q) { return T(p.x * q.z + p.z * q.x - p.a * q.y - p.y * q.a); })};
   }
   Bernstein<T> sigma() const {
-    const auto [a, x, y, z] = components();
-    return a * a + x * x + y * y + z * z;
+    return quadratic_form([](const Q& p, const Q& q) { return T(p.a * q.a + p.x * q.x + p.y * q.y + p.z * q.z); });
   }
 
   // Bezier control points: p_{k+1} = p_k + h_k / 5 with h_k the hodograph's coefficients.
@@ -126,16 +135,11 @@ class SpatialPHQuintic {
 
   // With A' = A q, r'' = A (q i + i q*) A*, so |r' x r''| = 2 sigma |(y, z) of A* A'| and
   // |r' x r''|^2 = sigma^2 rho with rho = 4 (By^2 + Bz^2), B = A* A'. The t^3 coefficient of
-  // A* A' is the real 2|A0 - 2A1 + A2|^2, so By and Bz are quadratics (docs/math.md).
+  // A* A' is the real 2|A0 - 2A1 + A2|^2, so the vector part of B is a quadratic; its Bernstein
+  // coefficients are 2 vec(A0* A1), vec(A0* A2), 2 vec(A1* A2) (docs/math.md).
   std::array<Bernstein<T>, 2> curvature_components() const {
-    const auto c = components();
-    std::array<Bernstein<T>, 4> d;
-    for (int k = 0; k < 4; ++k) d[k] = c[k].derivative();
-    // Vector part (y, z) of conj(A) A' from the components: By = a y' - y a' + x z' - z x',
-    // Bz = a z' - z a' + y x' - x y'.
-    const Bernstein<T> by = c[0] * d[2] - c[2] * d[0] + c[1] * d[3] - c[3] * d[1];
-    const Bernstein<T> bz = c[0] * d[3] - c[3] * d[0] + c[2] * d[1] - c[1] * d[2];
-    return {reduce_cubic(by), reduce_cubic(bz)};
+    const Q b0 = conj(a_[0]) * a_[1], b1 = conj(a_[0]) * a_[2], b2 = conj(a_[1]) * a_[2];
+    return {Bernstein<T>({T(T(2) * b0.y), b1.y, T(T(2) * b2.y)}), Bernstein<T>({T(T(2) * b0.z), b1.z, T(T(2) * b2.z)})};
   }
   Bernstein<T> rho() const {
     const auto [by, bz] = curvature_components();
@@ -188,12 +192,6 @@ class SpatialPHQuintic {
   }
 
  private:
-  // A degree-3 Bernstein polynomial whose t^3 coefficient vanishes, in degree 2 (exact:
-  // -b0 + 3 b1 - 3 b2 + b3 = 0 makes the degree-2 form b0, (3 b1 - b0) / 2, b3 reproduce it).
-  static Bernstein<T> reduce_cubic(const Bernstein<T>& b) {
-    return Bernstein<T>({b[0], T((T(3) * b[1] - b[0]) / T(2)), b[3]});
-  }
-
   V p0_;
   std::array<Q, 3> a_;
 };

@@ -1,0 +1,138 @@
+// Certified 3D curvature and climb decisions against 1000-sample floating checks of the same
+// curves, in one run (target: certified <= 1x sampled). BM_SpatialRatio times both over the
+// same curves and reports their ratios as counters.
+#include "spatial_certificates.h"
+#include "spatial_hermite.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include <time.h>
+
+namespace {
+
+using namespace phplan;
+
+constexpr double kKappaMax = 1.0 / 3;
+constexpr double kClimbDeg = 20, kDescentDeg = 20;
+
+std::vector<SpatialPHQuintic<double>> random_paths(int n, unsigned seed = 7) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1, 1), pos(20, 40), height(-8, 8), speed(25, 50), angle(0, 6.283);
+  const auto direction = [&] {
+    const Vec3<double> d{unit(rng), unit(rng), 0.3 * unit(rng)};
+    return d / std::sqrt(norm2(d));
+  };
+  std::vector<SpatialPHQuintic<double>> out;
+  for (int i = 0; i < n; ++i) {
+    const SpatialHermiteData d{{0, 0, 0}, {pos(rng), pos(rng), height(rng)}, speed(rng) * direction(), speed(rng) * direction()};
+    out.push_back(spatial_hermite(d, angle(rng), angle(rng)));
+  }
+  return out;
+}
+
+const std::vector<SpatialPHQuintic<double>>& paths() {
+  static const auto p = random_paths(256);
+  return p;
+}
+
+// The cheapest pointwise forms: kappa^2 = 4 |(y, z) of A* A'|^2 / sigma^4, sin gamma = z' / sigma.
+bool sampled_curvature_ok(const SpatialPHQuintic<double>& c, double kmax, int n) {
+  for (int i = 0; i <= n; ++i) {
+    const double t = double(i) / n;
+    const Quaternion<double> a = c.preimage_at(t), b = conj(a) * c.preimage_derivative_at(t);
+    const double s = norm2(a);
+    if (4 * (b.y * b.y + b.z * b.z) > kmax * kmax * s * s * s * s) return false;
+  }
+  return true;
+}
+
+bool sampled_climb_ok(const SpatialPHQuintic<double>& c, double descent_deg, double climb_deg, int n) {
+  const double up = std::sin(climb_deg * std::numbers::pi / 180), down = std::sin(descent_deg * std::numbers::pi / 180);
+  for (int i = 0; i <= n; ++i) {
+    const Quaternion<double> a = c.preimage_at(double(i) / n);
+    const double s = norm2(a), zp = rotate_i(a).z;
+    if (zp > up * s || -zp > down * s) return false;
+  }
+  return true;
+}
+
+void BM_SpatialCurvatureSampled1000(benchmark::State& state) {
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sampled_curvature_ok(paths()[i++ % 256], kKappaMax, 1000));
+}
+BENCHMARK(BM_SpatialCurvatureSampled1000);
+
+void BM_SpatialCurvatureCertifiedDecision(benchmark::State& state) {
+  std::size_t i = 0;
+  long nodes = 0;
+  for (auto _ : state) nodes += decide_spatial_curvature(paths()[i++ % 256], kKappaMax).nodes;
+  state.counters["nodes"] = benchmark::Counter(double(nodes), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_SpatialCurvatureCertifiedDecision);
+
+void BM_SpatialCurvatureCertifiedEnclosure1e9(benchmark::State& state) {
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(certify_spatial_curvature(paths()[i++ % 256], kKappaMax));
+}
+BENCHMARK(BM_SpatialCurvatureCertifiedEnclosure1e9);
+
+void BM_ClimbSampled1000(benchmark::State& state) {
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sampled_climb_ok(paths()[i++ % 256], kDescentDeg, kClimbDeg, 1000));
+}
+BENCHMARK(BM_ClimbSampled1000);
+
+void BM_ClimbCertifiedDecision(benchmark::State& state) {
+  std::size_t i = 0;
+  long nodes = 0;
+  for (auto _ : state) nodes += decide_climb(paths()[i++ % 256], kDescentDeg, kClimbDeg).nodes;
+  state.counters["nodes"] = benchmark::Counter(double(nodes), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_ClimbCertifiedDecision);
+
+void BM_ClimbCertifiedEnclosure1e9(benchmark::State& state) {
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(certify_climb(paths()[i++ % 256], kDescentDeg, kClimbDeg));
+}
+BENCHMARK(BM_ClimbCertifiedEnclosure1e9);
+
+// certified decision time / 1000-sample time over all 256 curves, both measured here.
+// This thread's CPU time (the machine is shared; wall time would count the others' work).
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+template <class F>
+double seconds(const F& f) {
+  const double start = cpu_seconds();
+  for (int r = 0; r < 20; ++r)
+    for (const auto& c : paths()) f(c);
+  return cpu_seconds() - start;
+}
+void BM_SpatialRatio(benchmark::State& state) {
+  double curvature = 0, climb = 0;
+  int agree = 0;
+  for (auto _ : state) {
+    curvature = seconds([](const auto& c) { benchmark::DoNotOptimize(decide_spatial_curvature(c, kKappaMax)); }) /
+                seconds([](const auto& c) { benchmark::DoNotOptimize(sampled_curvature_ok(c, kKappaMax, 1000)); });
+    climb = seconds([](const auto& c) { benchmark::DoNotOptimize(decide_climb(c, kDescentDeg, kClimbDeg)); }) /
+            seconds([](const auto& c) { benchmark::DoNotOptimize(sampled_climb_ok(c, kDescentDeg, kClimbDeg, 1000)); });
+    agree = 0;
+    for (const auto& c : paths())
+      agree += decide_spatial_curvature(c, kKappaMax).holds == sampled_curvature_ok(c, kKappaMax, 1000);
+  }
+  state.counters["curvature_certified_over_sampled"] = curvature;
+  state.counters["climb_certified_over_sampled"] = climb;
+  state.counters["curvature_verdicts_agreeing"] = agree;
+}
+BENCHMARK(BM_SpatialRatio)->Iterations(5)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
