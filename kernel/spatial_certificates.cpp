@@ -159,10 +159,13 @@ Bernstein<Interval> curvature_bound_polynomial(const SpatialI& c, const Interval
   return Bernstein<Interval>(std::move(f));
 }
 
-Decision decide_curvature_bound(const SpatialPHQuintic<double>& curve, double K) {
+// `peak`, when given, is where kappa is believed largest: a violation shown there by a point
+// enclosure needs no subdivision (a sharp peak may otherwise be narrower than its depth cap).
+Decision decide_curvature_bound(const SpatialPHQuintic<double>& curve, double K, std::optional<double> peak = {}) {
   CGAL::Protect_FPU_rounding<true> upward;
   const SpatialI ci = curve.convert<Interval>();
   const Interval k2 = Interval(K) * Interval(K);
+  if (peak && ci.curvature_squared(Interval(*peak)).inf() > k2.sup()) return {false, peak, std::nullopt, 1, false};
   const auto exact_whole = [&] {
     const Rational k(K);
     return curvature_bound_polynomial(curve.convert<Rational>(), Rational(k * k), Rational(1));
@@ -343,10 +346,14 @@ CurvatureCertificate certify_spatial_curvature(const SpatialPHQuintic<double>& c
     c.nodes += d.nodes;
     c.exact_fallback = c.exact_fallback || d.exact;
     if (d.holds) break;
-    const double w = *d.witness_t;
-    c.lower = std::max({c.lower, c.upper, curvature_lower(curve, w), curvature_lower(curve, peak_near(kappa, w))});
+    const double w = *d.witness_t, near = peak_near(kappa, w);
+    for (double t : {w, near}) {
+      const double k = curvature_lower(curve, t);
+      if (k > c.lower) { c.lower = k; t_best = t; }
+    }
+    c.lower = std::max(c.lower, c.upper);
   }
-  settle_curvature_limit(c, kappa_max, [&](double K) { return decide_curvature_bound(curve, K); });
+  settle_curvature_limit(c, kappa_max, [&](double K) { return decide_curvature_bound(curve, K, t_best); });
   return c;
 }
 

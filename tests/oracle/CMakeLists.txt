@@ -8,6 +8,8 @@ phplan_test(oracle_tests
   test_oracle_measures.cpp
   test_oracle_certificates.cpp
   test_oracle_chains.cpp
+  mp_spatial_oracle.cpp
+  test_oracle_spatial.cpp
   LIBS phplan_kernel PkgConfig::MPFR)
 # GCC 12 reports a false -Wrestrict inside libstdc++'s std::string code inlined here (GCC bug 105329).
 target_compile_options(oracle_tests PRIVATE -Wno-restrict)

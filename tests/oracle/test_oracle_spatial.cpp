@@ -1,0 +1,274 @@
+// Oracle tests of the spatial kernel (curvature and climb certificates, arc length, end points,
+// constructions) against the MPFR oracle of mp_spatial_oracle.h, on deterministic random
+// families: random curves, bounds within 1e-12 (relative) or 1e-10 degrees of the extreme and
+// the nearest binary64 to it, and lifted helices against the planar oracle. The assertions are
+// those of test_oracle_certificates.cpp: sound enclosures, widths within the tolerance, decisions
+// equal to the truth whenever the gap exceeds the oracle's error, witnesses that violate.
+#include "mp_spatial_oracle.h"
+#include "oracle_test_util.h"
+#include "spatial_certificates.h"
+#include "spatial_hermite.h"
+
+#include <gtest/gtest.h>
+
+#include <cfloat>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace phplan;
+using namespace phplan::oracle;
+using namespace phplan::oracle::testing;
+
+// ClimbCertificate across the guard's pipe: the plain fields, then the exact witness (in the
+// certificate's namespace, where the guard's call finds them by argument-dependent lookup).
+namespace phplan {
+struct ClimbMirror {
+  bool certified, cusp, exact_fallback;
+  double lower, lowest, highest, upper, max_descent_deg, max_climb_deg;
+  std::optional<double> witness_t;
+  long nodes;
+};
+inline std::string encode(const ClimbCertificate& c) {
+  const ClimbMirror m{c.certified, c.cusp, c.exact_fallback, c.lower, c.lowest, c.highest, c.upper,
+                      c.max_descent_deg, c.max_climb_deg, c.witness_t, c.nodes};
+  return std::string(reinterpret_cast<const char*>(&m), sizeof m) + c.witness_exact.value_or("");
+}
+inline bool decode(const std::string& bytes, ClimbCertificate& c) {
+  ClimbMirror m;
+  if (bytes.size() < sizeof m) return false;
+  std::memcpy(&m, bytes.data(), sizeof m);
+  c.certified = m.certified;
+  c.cusp = m.cusp;
+  c.exact_fallback = m.exact_fallback;
+  c.lower = m.lower;
+  c.lowest = m.lowest;
+  c.highest = m.highest;
+  c.upper = m.upper;
+  c.max_descent_deg = m.max_descent_deg;
+  c.max_climb_deg = m.max_climb_deg;
+  c.witness_t = m.witness_t;
+  c.nodes = m.nodes;
+  if (bytes.size() > sizeof m) c.witness_exact = bytes.substr(sizeof m);
+  return true;
+}
+}  // namespace phplan
+
+namespace {
+
+constexpr double kTol = 1e-9;
+
+std::string hexd(double x) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.17g [%a]", x, x);
+  return b;
+}
+
+SpatialPHQuintic<double> random_spatial(Rng& g, double pbox = 3, double abox = 2) {
+  const auto q = [&] {
+    return Quaternion<double>(g.uniform(-abox, abox), g.uniform(-abox, abox), g.uniform(-abox, abox), g.uniform(-abox, abox));
+  };
+  return SpatialPHQuintic<double>({g.uniform(-pbox, pbox), g.uniform(-pbox, pbox), g.uniform(-pbox, pbox)}, q(), q(), q());
+}
+
+// A mostly horizontal curve (small j, k parts against a and i): angles well inside (-90, 90).
+SpatialPHQuintic<double> gentle_spatial(Rng& g) {
+  const auto q = [&] {
+    return Quaternion<double>(g.uniform(0.5, 2), g.uniform(-1, 1), g.uniform(-0.3, 0.3), g.uniform(-0.3, 0.3));
+  };
+  return SpatialPHQuintic<double>({g.uniform(-3, 3), g.uniform(-3, 3), g.uniform(0, 3)}, q(), q(), q());
+}
+
+void check_curvature(FailureLog& log, const std::string& tag, const SpatialPHQuintic<double>& c,
+                     const OracleSpatialCurve& oc, const Extremum& M, double kmax) {
+  const auto gr = call_guarded<CurvatureCertificate>([&] { return certify_spatial_curvature(c, kmax, kTol); });
+  const std::string head = tag + " curve " + oc.describe() + " kappa_max=" + hexd(kmax) + " | oracle max kappa=" +
+                           M.value.str(25) + " at t=" + M.where.str(20);
+  if (!gr.ok()) { log.add("GUARD", head + " | " + gr.describe()); return; }
+  const CurvatureCertificate& r = gr.value;
+  log.checked();
+  const Mp& v = M.value;
+  const Mp err = Mp(kValueTol) * max(Mp(1), v);
+  const std::string ctx = head + " | got certified=" + std::to_string(r.certified) + " lower=" + hexd(r.lower) +
+                          " upper=" + hexd(r.upper) + " nodes=" + std::to_string(r.nodes);
+  if (!(Mp(r.lower) <= v + err)) log.add("UNSOUND-LOWER", ctx);
+  if (!(Mp(r.upper) >= v - err)) log.add("UNSOUND-UPPER", ctx);
+  const double allowed = kTol * std::max(1.0, v.to_double()) + 4 * ulp(r.upper);
+  if (!(r.upper - r.lower <= allowed)) log.add("WIDTH", ctx);
+  const Mp gap = v - Mp(kmax);
+  if (abs(gap) > err) {
+    const bool holds = gap < Mp(0);
+    if (r.certified && !holds) log.add("UNSOUND-CERTIFIED", ctx);
+    if (!r.certified && holds) log.add("INCOMPLETE-NOT-CERTIFIED", ctx);
+    if (!holds && !r.certified && !r.witness_t) log.add("WITNESS-MISSING", ctx);
+  }
+  if (!r.certified && r.witness_t) {
+    const Mp at = r.witness_exact ? Mp(mpq_class(*r.witness_exact)) : Mp(*r.witness_t);
+    if (!(oc.curvature(at) > Mp(kmax))) log.add("WITNESS-NOT-VIOLATING", ctx);
+  }
+}
+
+// The enclosure's allowed width at an extreme angle v: the tolerance, or near +-90 degrees what
+// a few ulps of sin gamma spread to (the kernel's documented floor).
+double climb_width_allowed(const Mp& v) {
+  const double s = std::min(1.0, std::abs(std::sin(v.to_double() * M_PI / 180)));
+  const double floor = (std::asin(std::min(1.0, s + 16 * DBL_EPSILON)) - std::asin(s)) * 180 / M_PI;
+  return std::max(kTol, 2 * floor) + 4 * ulp(90);
+}
+
+void check_climb(FailureLog& log, const std::string& tag, const SpatialPHQuintic<double>& c,
+                 const OracleSpatialCurve& oc, const Extremum& lo, const Extremum& hi, double descent, double climb) {
+  const auto gr = call_guarded<ClimbCertificate>([&] { return certify_climb(c, descent, climb, kTol); });
+  const std::string head = tag + " curve " + oc.describe() + " limits=[-" + hexd(descent) + ", " + hexd(climb) +
+                           "] | oracle gamma in [" + lo.value.str(25) + ", " + hi.value.str(25) + "]";
+  if (!gr.ok()) { log.add("GUARD", head + " | " + gr.describe()); return; }
+  const ClimbCertificate& r = gr.value;
+  log.checked();
+  const Mp err(kValueTol * 100);
+  const std::string ctx = head + " | got certified=" + std::to_string(r.certified) + " [" + hexd(r.lower) + ", " +
+                          hexd(r.lowest) + "] .. [" + hexd(r.highest) + ", " + hexd(r.upper) + "] nodes=" +
+                          std::to_string(r.nodes);
+  if (!(Mp(r.lower) <= lo.value + err) || !(Mp(r.lowest) >= lo.value - err)) log.add("UNSOUND-MIN", ctx);
+  if (!(Mp(r.upper) >= hi.value - err) || !(Mp(r.highest) <= hi.value + err)) log.add("UNSOUND-MAX", ctx);
+  if (!(r.lowest - r.lower <= climb_width_allowed(lo.value))) log.add("WIDTH-MIN", ctx);
+  if (!(r.upper - r.highest <= climb_width_allowed(hi.value))) log.add("WIDTH-MAX", ctx);
+  const Mp gap_up = hi.value - Mp(climb), gap_down = Mp(-descent) - lo.value;
+  if (abs(gap_up) > err && abs(gap_down) > err) {
+    const bool holds = gap_up < Mp(0) && gap_down < Mp(0);
+    if (r.certified && !holds) log.add("UNSOUND-CERTIFIED", ctx);
+    if (!r.certified && holds) log.add("INCOMPLETE-NOT-CERTIFIED", ctx);
+    if (!holds && !r.certified && !r.witness_t) log.add("WITNESS-MISSING", ctx);
+  }
+  if (!r.certified && r.witness_t) {
+    const Mp at = r.witness_exact ? Mp(mpq_class(*r.witness_exact)) : Mp(*r.witness_t);
+    const Mp g = oc.climb_degrees(at);
+    if (!(g > Mp(climb) || g < Mp(-descent))) log.add("WITNESS-NOT-VIOLATING", ctx + " gamma=" + g.str(25));
+  }
+}
+
+}  // namespace
+
+TEST(OracleSpatialCurvature, RandomCurves) {
+  const std::uint64_t seed = base_seed(301);
+  FailureLog log("SpatialCurvatureRandom");
+  const int n = scaled_count(100);
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const auto c = random_spatial(g);
+    const OracleSpatialCurve oc(c);
+    const Extremum M = oc.max_curvature();
+    check_curvature(log, case_tag(seed, i), c, oc, M, scaled(M.value, g.uniform(0.5, 1.5)));
+  }
+  log.finish();
+}
+
+// kappa_max = max kappa (1 +- 1e-12) and the double nearest max kappa. Bounds that hold by so
+// little are decided exactly on a degree-16 polynomial (~0.3 s each): few cases by default.
+TEST(OracleSpatialCurvature, NearLimitBounds) {
+  const std::uint64_t seed = base_seed(302);
+  FailureLog log("SpatialCurvatureNearLimit");
+  const int n = scaled_count(24);
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const auto c = random_spatial(g);
+    const OracleSpatialCurve oc(c);
+    const Extremum M = oc.max_curvature();
+    const double bounds[3] = {scaled(M.value, 1 + 1e-12), scaled(M.value, 1 - 1e-12), M.value.to_double()};
+    check_curvature(log, case_tag(seed, i) + " bound#" + std::to_string(i % 3), c, oc, M, bounds[i % 3]);
+  }
+  log.finish();
+}
+
+TEST(OracleSpatialClimb, RandomCurves) {
+  const std::uint64_t seed = base_seed(303);
+  FailureLog log("SpatialClimbRandom");
+  const int n = scaled_count(100);
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const auto c = i % 2 ? random_spatial(g) : gentle_spatial(g);
+    const OracleSpatialCurve oc(c);
+    check_climb(log, case_tag(seed, i), c, oc, oc.min_climb(), oc.max_climb(), g.uniform(1, 89), g.uniform(1, 89));
+  }
+  log.finish();
+}
+
+// One limit within 1e-10 degrees of its extreme (either side) or the double nearest it.
+TEST(OracleSpatialClimb, NearLimitBounds) {
+  const std::uint64_t seed = base_seed(304);
+  FailureLog log("SpatialClimbNearLimit");
+  const int n = scaled_count(60);
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const auto c = gentle_spatial(g);
+    const OracleSpatialCurve oc(c);
+    const Extremum lo = oc.min_climb(), hi = oc.max_climb();
+    const bool up = i % 2 == 0;
+    const Mp extreme = up ? hi.value : -lo.value;
+    if (!(extreme > Mp(0.5) && extreme < Mp(89.5))) continue;
+    const double offsets[3] = {1e-10, -1e-10, 0};
+    const double limit = (extreme + Mp(offsets[(i / 2) % 3])).to_double();
+    check_climb(log, case_tag(seed, i) + (up ? " climb" : " descent") + " offset#" + std::to_string((i / 2) % 3), c,
+                oc, lo, hi, up ? 89.9 : limit, up ? limit : 89.9);
+  }
+  log.finish();
+}
+
+// Exact rational arc length and end point against the oracle's integrals.
+TEST(OracleSpatialMeasures, ArcLengthAndEndPoint) {
+  const std::uint64_t seed = base_seed(305);
+  for (int i = 0; i < scaled_count(100); ++i) {
+    Rng g(case_seed(seed, i));
+    const auto c = random_spatial(g);
+    const OracleSpatialCurve oc(c);
+    const auto exact = c.convert<Rational>();
+    const Mp L(exact.arc_length());
+    EXPECT_TRUE(abs(L - oc.arc_length()) <= Mp(kValueTol) * max(Mp(1), L)) << oc.describe();
+    const auto e = exact.end();
+    const MpV o = oc.end_point();
+    for (const auto& [k, m] : {std::pair{Mp(e.x), o.x}, std::pair{Mp(e.y), o.y}, std::pair{Mp(e.z), o.z}})
+      EXPECT_TRUE(abs(k - m) <= Mp(kValueTol) * max(Mp(1), abs(m))) << oc.describe();
+    for (double t : {0.0, 0.3, 0.77, 1.0}) {
+      const Mp k = oc.curvature(Mp(t));
+      EXPECT_TRUE(abs(Mp(curvature(c, t)) - k) <= Mp(1e-10) * max(Mp(1), k)) << oc.describe() << " t=" << t;
+    }
+  }
+}
+
+// The lifted helix against the planar oracle: kappa = kappa_planar cos^2 gamma, gamma constant,
+// the horizontal projection the planar curve (the binary64 preimage only approximates the lift).
+TEST(OracleSpatialConstructions, LiftedHelix) {
+  const std::uint64_t seed = base_seed(306);
+  for (int i = 0; i < scaled_count(40); ++i) {
+    Rng g(case_seed(seed, i));
+    const PHQuintic<double> planar = random_curve(g);
+    const double gamma = g.uniform(-1.2, 1.2);
+    const auto c = lifted_helix(planar, g.uniform(0, 100), gamma);
+    const OracleSpatialCurve oc(c);
+    const OracleCurve op(planar);
+    const Mp cos2 = Mp(std::cos(gamma)) * Mp(std::cos(gamma));
+    for (double t : {0.0, 0.2, 0.5, 0.9, 1.0}) {
+      const Mp k3 = oc.curvature(Mp(t)), k2 = abs(op.curvature(Mp(t))) * cos2;
+      EXPECT_TRUE(abs(k3 - k2) <= Mp(1e-12) * max(Mp(1), k2)) << oc.describe() << " t=" << t;
+      EXPECT_TRUE(abs(oc.climb_degrees(Mp(t)) - Mp(gamma * 180 / M_PI)) <= Mp(1e-11)) << oc.describe() << " t=" << t;
+    }
+    EXPECT_TRUE(abs(oc.arc_length() - op.arc_length() / Mp(std::cos(gamma))) <= Mp(1e-12) * oc.arc_length())
+        << oc.describe();
+  }
+}
+
+// FGMS Hermite interpolants meet their end data (oracle end point and r'(0), r'(1)).
+TEST(OracleSpatialConstructions, HermiteEndData) {
+  const std::uint64_t seed = base_seed(307);
+  for (int i = 0; i < scaled_count(40); ++i) {
+    Rng g(case_seed(seed, i));
+    const auto v = [&](double h) { return Vec3<double>{g.uniform(-h, h), g.uniform(-h, h), g.uniform(-h, h)}; };
+    const SpatialHermiteData d{v(1), v(8), v(4), v(4)};
+    const auto c = spatial_hermite(d, g.uniform(-3, 3), g.uniform(-3, 3));
+    const OracleSpatialCurve oc(c);
+    const MpV e = oc.end_point(), d0 = oc.derivative(Mp(0)), d5 = oc.derivative(Mp(1));
+    const auto near = [](const Mp& a, double b) { return abs(a - Mp(b)) <= Mp(1e-11) * max(Mp(1), abs(Mp(b))); };
+    EXPECT_TRUE(near(e.x, d.p5.x) && near(e.y, d.p5.y) && near(e.z, d.p5.z)) << oc.describe();
+    EXPECT_TRUE(near(d0.x, d.d0.x) && near(d0.y, d.d0.y) && near(d0.z, d.d0.z)) << oc.describe();
+    EXPECT_TRUE(near(d5.x, d.d5.x) && near(d5.y, d.d5.y) && near(d5.z, d.d5.z)) << oc.describe();
+  }
+}
