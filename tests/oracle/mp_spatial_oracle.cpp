@@ -107,8 +107,37 @@ MpV OracleSpatialCurve::end_point() const {
           Mp(p0_[1]) + Mp(2) * (integral(az) + integral(xy)), Mp(p0_[2]) + Mp(2) * (integral(xz) - integral(ay))};
 }
 
-double OracleSpatialCurve::curvature_d(double t) const { return curvature(Mp(t)).to_double(); }
-double OracleSpatialCurve::climb_d(double t) const { return climb_degrees(Mp(t)).to_double(); }
+// Binary64 versions of the same formulas (grid scans only: they place the MPFR refinement).
+namespace {
+struct Hodograph {
+  double d[3], e[3];
+};
+Hodograph hodograph_d(const std::array<std::array<double, 4>, 3>& A, double t) {
+  const double s = 1 - t;
+  double a[4], b[4];
+  for (int k = 0; k < 4; ++k) {
+    a[k] = s * s * A[0][k] + 2 * s * t * A[1][k] + t * t * A[2][k];
+    b[k] = -2 * s * A[0][k] + (2 - 4 * t) * A[1][k] + 2 * t * A[2][k];
+  }
+  return {{a[0] * a[0] + a[1] * a[1] - a[2] * a[2] - a[3] * a[3], 2 * (a[0] * a[3] + a[1] * a[2]),
+           2 * (a[1] * a[3] - a[0] * a[2])},
+          {2 * (a[0] * b[0] + a[1] * b[1] - a[2] * b[2] - a[3] * b[3]), 2 * (b[0] * a[3] + a[0] * b[3] + b[1] * a[2] + a[1] * b[2]),
+           2 * (b[1] * a[3] + a[1] * b[3] - b[0] * a[2] - a[0] * b[2])}};
+}
+}  // namespace
+
+double OracleSpatialCurve::curvature_d(double t) const {
+  const Hodograph h = hodograph_d(A_, t);
+  const double cx = h.d[1] * h.e[2] - h.d[2] * h.e[1], cy = h.d[2] * h.e[0] - h.d[0] * h.e[2],
+               cz = h.d[0] * h.e[1] - h.d[1] * h.e[0];
+  const double v = std::sqrt(h.d[0] * h.d[0] + h.d[1] * h.d[1] + h.d[2] * h.d[2]);
+  return std::sqrt(cx * cx + cy * cy + cz * cz) / (v * v * v);
+}
+double OracleSpatialCurve::climb_d(double t) const {
+  const Hodograph h = hodograph_d(A_, t);
+  const double v = std::sqrt(h.d[0] * h.d[0] + h.d[1] * h.d[1] + h.d[2] * h.d[2]);
+  return std::asin(std::clamp(h.d[2] / v, -1.0, 1.0)) * 180 / M_PI;
+}
 
 std::vector<double> OracleSpatialCurve::grid(int n, int local) const {
   std::vector<double> g, sp(n + 1);
@@ -130,22 +159,20 @@ std::vector<double> OracleSpatialCurve::grid(int n, int local) const {
   return g;
 }
 
-// The grid scans evaluate in MPFR too (rounded to binary64): slower than binary64, but the
-// scan then cannot miss a peak to cancellation in the scan itself.
 Extremum OracleSpatialCurve::max_curvature() const {
-  Extremum e = minimize_on_grid(grid(1024, 64), [this](double t) { return -curvature_d(t); },
+  Extremum e = minimize_on_grid(grid(), [this](double t) { return -curvature_d(t); },
                                 [this](const Mp& t) { return -curvature(t); });
   e.value = -e.value;
   return e;
 }
 Extremum OracleSpatialCurve::max_climb() const {
-  Extremum e = minimize_on_grid(grid(1024, 64), [this](double t) { return -climb_d(t); },
+  Extremum e = minimize_on_grid(grid(), [this](double t) { return -climb_d(t); },
                                 [this](const Mp& t) { return -climb_degrees(t); });
   e.value = -e.value;
   return e;
 }
 Extremum OracleSpatialCurve::min_climb() const {
-  return minimize_on_grid(grid(1024, 64), [this](double t) { return climb_d(t); },
+  return minimize_on_grid(grid(), [this](double t) { return climb_d(t); },
                           [this](const Mp& t) { return climb_degrees(t); });
 }
 

@@ -20,37 +20,27 @@ using namespace phplan;
 using namespace phplan::oracle;
 using namespace phplan::oracle::testing;
 
-// ClimbCertificate across the guard's pipe: the plain fields, then the exact witness (in the
-// certificate's namespace, where the guard's call finds them by argument-dependent lookup).
+// ClimbCertificate across the guard's pipe: the fields every certificate shares, then its own
+// (in the certificate's namespace, where the guard's call finds them by argument-dependent lookup).
 namespace phplan {
-struct ClimbMirror {
-  bool certified, cusp, exact_fallback;
-  double lower, lowest, highest, upper, max_descent_deg, max_climb_deg;
-  std::optional<double> witness_t;
-  long nodes;
+struct ClimbExtra {
+  double lowest, highest, max_descent_deg, max_climb_deg;
+  bool cusp;
 };
 inline std::string encode(const ClimbCertificate& c) {
-  const ClimbMirror m{c.certified, c.cusp, c.exact_fallback, c.lower, c.lowest, c.highest, c.upper,
-                      c.max_descent_deg, c.max_climb_deg, c.witness_t, c.nodes};
-  return std::string(reinterpret_cast<const char*>(&m), sizeof m) + c.witness_exact.value_or("");
+  const ClimbExtra e{c.lowest, c.highest, c.max_descent_deg, c.max_climb_deg, c.cusp};
+  return std::string(reinterpret_cast<const char*>(&e), sizeof e) + oracle::testing::encode_with_exact_witness(c);
 }
 inline bool decode(const std::string& bytes, ClimbCertificate& c) {
-  ClimbMirror m;
-  if (bytes.size() < sizeof m) return false;
-  std::memcpy(&m, bytes.data(), sizeof m);
-  c.certified = m.certified;
-  c.cusp = m.cusp;
-  c.exact_fallback = m.exact_fallback;
-  c.lower = m.lower;
-  c.lowest = m.lowest;
-  c.highest = m.highest;
-  c.upper = m.upper;
-  c.max_descent_deg = m.max_descent_deg;
-  c.max_climb_deg = m.max_climb_deg;
-  c.witness_t = m.witness_t;
-  c.nodes = m.nodes;
-  if (bytes.size() > sizeof m) c.witness_exact = bytes.substr(sizeof m);
-  return true;
+  ClimbExtra e;
+  if (bytes.size() < sizeof e) return false;
+  std::memcpy(&e, bytes.data(), sizeof e);
+  c.lowest = e.lowest;
+  c.highest = e.highest;
+  c.max_descent_deg = e.max_descent_deg;
+  c.max_climb_deg = e.max_climb_deg;
+  c.cusp = e.cusp;
+  return oracle::testing::decode_with_exact_witness(bytes.substr(sizeof e), c);
 }
 }  // namespace phplan
 
@@ -271,4 +261,30 @@ TEST(OracleSpatialConstructions, HermiteEndData) {
     EXPECT_TRUE(near(d0.x, d.d0.x) && near(d0.y, d.d0.y) && near(d0.z, d.d0.z)) << oc.describe();
     EXPECT_TRUE(near(d5.x, d.d5.x) && near(d5.y, d.d5.y) && near(d5.z, d.d5.z)) << oc.describe();
   }
+}
+
+// The decisions alone (no enclosure, no peak hint: the bound polynomials themselves decide) at
+// bounds max (1 +- 10^-u), u in [2, 9], against the oracle's truth.
+TEST(OracleSpatialDecisions, CurvatureAndClimb) {
+  const std::uint64_t seed = base_seed(308);
+  FailureLog log("SpatialDecisions");
+  for (int i = 0; i < scaled_count(120); ++i) {
+    Rng g(case_seed(seed, i));
+    const auto c = gentle_spatial(g);
+    const OracleSpatialCurve oc(c);
+    const double factor = 1 + (i % 2 ? 1 : -1) * std::pow(10.0, -g.uniform(2, 9));
+    const std::string tag = case_tag(seed, i) + " factor=" + hexd(factor) + " " + oc.describe();
+    const Extremum K = oc.max_curvature();
+    const double kmax = scaled(K.value, factor);
+    const auto k = call_guarded<CurvatureDecision>([&] { return decide_spatial_curvature(c, kmax); });
+    if (!k.ok()) log.add("GUARD", tag + " " + k.describe());
+    else if (log.checked(), k.value.holds != (K.value <= Mp(kmax))) log.add("CURVATURE-VERDICT", tag + " oracle " + K.value.str(25));
+    const Extremum up = oc.max_climb(), down = oc.min_climb();
+    if (!(up.value > Mp(1) && up.value < Mp(89) && down.value > Mp(-89))) continue;
+    const double climb = scaled(up.value, factor);
+    const auto d = call_guarded<bool>([&] { return decide_climb(c, 89.5, climb).holds; });
+    if (!d.ok()) log.add("GUARD", tag + " " + d.describe());
+    else if (log.checked(), d.value != (up.value <= Mp(climb))) log.add("CLIMB-VERDICT", tag + " oracle " + up.value.str(25));
+  }
+  log.finish();
 }
