@@ -26,6 +26,7 @@ target_link_libraries(phplan_kernel PUBLIC CGAL::CGAL PkgConfig::GMPXX PkgConfig
 target_compile_options(phplan_kernel PUBLIC -frounding-math)
 target_compile_features(phplan_kernel PUBLIC cxx_std_20)
 install(TARGETS phplan_kernel EXPORT phplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-# The public surface (docs/library.md). real_roots.h, nonnegativity.h, curve_piece.h and
-# offset.h are internals of the certificates and stay private.
-phplan_public_headers(number.h bernstein.h ph_quintic.h zone.h hermite.h measures.h dubins.h certificates.h ph_chain.h)
+# The public surface (docs/library.md). real_roots.h, nonnegativity.h, curve_piece.h, offset.h,
+# curvature_limit.h and chain_combine.h are internals of the certificates and stay private.
+phplan_public_headers(number.h bernstein.h ph_quintic.h zone.h hermite.h measures.h dubins.h certificates.h ph_chain.h
+                      spatial_ph_quintic.h spatial_certificates.h spatial_hermite.h spatial_chain.h)

@@ -247,8 +247,13 @@ Bernstein<T> climb_bound_polynomial(const SpatialPHQuintic<T>& c, const T& S, in
 Decision decide_sin_bound(const SpatialPHQuintic<double>& curve, const Rational& S, const Interval& si, int sign) {
   CGAL::Protect_FPU_rounding<true> upward;
   const SpatialI ci = curve.convert<Interval>();
-  const auto exact_whole = [&] { return climb_bound_polynomial(curve.convert<Rational>(), S, sign); };
-  const auto interval_on = [&](double a, double b) { return climb_bound_polynomial(restricted(ci, a, b), si, sign); };
+  // The callbacks capture one pointer each, so std::function keeps them without allocating.
+  const struct { const SpatialPHQuintic<double>& curve; const SpatialI& ci; const Rational& S; const Interval& si; int sign; }
+      in{curve, ci, S, si, sign};
+  const auto exact_whole = [p = &in] { return climb_bound_polynomial(p->curve.convert<Rational>(), p->S, p->sign); };
+  const auto interval_on = [p = &in](double a, double b) {
+    return climb_bound_polynomial(restricted(p->ci, a, b), p->si, p->sign);
+  };
   return from(prove_nonnegative(climb_bound_polynomial(ci, si, sign), exact_whole, 0, 1, interval_on));
 }
 Decision decide_sin_bound(const SpatialPHQuintic<double>& curve, double S, int sign) {
@@ -361,7 +366,6 @@ ClimbDecision decide_climb(const SpatialPHQuintic<double>& curve, double max_des
   for (double limit : {max_descent_deg, max_climb_deg})
     if (!(limit > 0 && limit < 90)) throw std::invalid_argument("climb limits: expected degrees in (0, 90)");
   ClimbDecision out;
-  if (cusp_parameter(curve)) return out;
   for (int sign : {+1, -1}) {
     const LimitDecision d = decide_limit(curve, sign > 0 ? max_climb_deg : max_descent_deg, sign);
     out.nodes += d.detail.nodes;
@@ -370,7 +374,8 @@ ClimbDecision decide_climb(const SpatialPHQuintic<double>& curve, double max_des
       return out;
     }
   }
-  out.holds = true;
+  // Both inequalities hold; gamma is defined everywhere unless A vanishes somewhere.
+  out.holds = !cusp_parameter(curve);
   return out;
 }
 

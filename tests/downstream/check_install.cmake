@@ -14,12 +14,14 @@ set(prefix ${WORK}/prefix)
 file(REMOVE_RECURSE ${WORK})
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
-foreach(header plan.h verify.h report.h scenario.h sweep.h ph_quintic.h hermite.h certificates.h version.h)
+foreach(header plan.h verify.h report.h scenario.h sweep.h ph_quintic.h hermite.h certificates.h version.h
+               spatial_ph_quintic.h spatial_certificates.h)
   if(NOT EXISTS ${prefix}/include/phplan/${header})
     message(FATAL_ERROR "public header ${header} not installed")
   endif()
 endforeach()
-foreach(header real_roots.h nonnegativity.h curve_piece.h zone_index.h path_search.h uav_problem.h)
+foreach(header real_roots.h nonnegativity.h curve_piece.h zone_index.h path_search.h uav_problem.h
+               curvature_limit.h chain_combine.h)
   if(EXISTS ${prefix}/include/phplan/${header})
     message(FATAL_ERROR "internal header ${header} installed")
   endif()
