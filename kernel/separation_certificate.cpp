@@ -63,11 +63,14 @@ struct Segment {
       CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
       t = s <= 0 ? 0.0 : s >= inverse.length() ? 1.0 : inverse(s);
     }
-    for (int k = 0; k < 64; ++k) {
+    // Steps doubling from about an ulp: where sigma nearly vanishes the interval value of s(t)
+    // is wider than sigma times many ulps of t, and t must move by that much (within 2x).
+    double step = 4e-16;
+    for (int k = 0; k < 64; ++k, step *= 2) {
       const Interval v = length(Interval(t));
       if (below ? v.sup() <= s : v.inf() >= s) return t;
       if (below ? t == 0.0 : t == 1.0) return t;
-      t = below ? std::max(0.0, std::nextafter(t, -1.0) - 4e-16 * k * k) : std::min(1.0, std::nextafter(t, 2.0) + 4e-16 * k * k);
+      t = below ? std::max(0.0, std::nextafter(t, -1.0) - step) : std::min(1.0, std::nextafter(t, 2.0) + step);
     }
     return below ? 0.0 : 1.0;
   }
