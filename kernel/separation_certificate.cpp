@@ -173,6 +173,52 @@ struct Node {
   bool operator<(const Node& o) const { return lower > o.lower; }
 };
 
+bool same_preimage(const PHQuintic<double>& a, const PHQuintic<double>& b) {
+  for (int j = 0; j < 3; ++j)
+    if (a.preimage()[j].re != b.preimage()[j].re || a.preimage()[j].im != b.preimage()[j].im) return false;
+  return true;
+}
+
+// Translated copies flown at one speed (segment by segment the same preimage): their s(t)
+// agree, so at every instant both are at the same parameter of their segment k, and
+// r_a - r_b is the constant p0_a^k - p0_b^k there. The minimum is then exact.
+std::optional<SeparationCertificate> translated_separation(std::span<const PHQuintic<double>> a,
+                                                           std::span<const PHQuintic<double>> b, double required,
+                                                           SeparationSpeeds speeds) {
+  if (speeds.a != speeds.b || a.size() != b.size()) return std::nullopt;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (!same_preimage(a[k], b[k])) return std::nullopt;
+  std::optional<Rational> least;
+  std::size_t closest = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Rational dx = Rational(a[k].start().re) - Rational(b[k].start().re);
+    const Rational dy = Rational(a[k].start().im) - Rational(b[k].start().im);
+    const Rational d2 = dx * dx + dy * dy;
+    if (!least || d2 < *least) { least = d2; closest = k; }
+  }
+  SeparationCertificate cert;
+  cert.required = required;
+  const Interval distance = CGAL::sqrt(to_interval(*least));
+  cert.lower = distance.inf();
+  cert.upper = distance.sup();
+  cert.certified = required <= 0 || Rational(required) * Rational(required) <= *least;
+  if (!cert.certified) {
+    // An instant on segment `closest`: its start (time 0 on the first), else the middle of its
+    // time range (joints enclosed from the exact sums of the lengths).
+    double s = 0;
+    if (closest > 0) {
+      Rational before(0);
+      for (std::size_t k = 0; k < closest; ++k) before += a[k].convert<Rational>().arc_length();
+      const Rational mid = before + a[closest].convert<Rational>().arc_length() / 2;
+      s = mid.get_d();
+    }
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+    cert.witness_time = s / speeds.a;
+    cert.witness_s = speeds.a * *cert.witness_time;
+  }
+  return cert;
+}
+
 }  // namespace
 
 SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b, double required,
@@ -185,9 +231,10 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
   if (a.empty() || b.empty()) throw std::invalid_argument("certify_separation: a path needs at least one segment");
   for (double v : {speeds.a, speeds.b})
     if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument("certify_separation: speeds must be finite and > 0");
+  CGAL::Protect_FPU_rounding<true> upward;
+  if (auto exact = translated_separation(a, b, required, speeds)) return *exact;
   SeparationCertificate cert;
   cert.required = required;
-  CGAL::Protect_FPU_rounding<true> upward;
   const Chain pa(a), pb(b);
   // Positions are binary64 values of magnitude up to the paths' extent: an enclosure cannot be
   // narrower than a few of their ulps (at 1e12 one ulp is 1.2e-4).
@@ -285,10 +332,14 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
   }
   // The enclosure straddles the margin: refine the pieces below it until each clears it or a
   // closer instant turns up. Separation met with exact equality stays undecided (no witness).
+  double cleared = ub;  // the least lower bound of the pieces that cleared the margin
   for (long budget = kDecisionBudget; !settled.empty() && ub >= required;) {
     const Node n = settled.back();
     settled.pop_back();
-    if (n.lower >= required) continue;
+    if (n.lower >= required) {
+      cleared = std::min(cleared, n.lower);
+      continue;
+    }
     const double mid = 0.5 * (n.s0 + n.s1);
     if (budget-- <= 0 || !(mid > n.s0 && mid < n.s1)) return cert;
     ++cert.nodes;
@@ -303,7 +354,7 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
     cert.witness_s = speeds.a * ub_time;
   } else {
     cert.certified = true;
-    cert.lower = std::max(cert.lower, required);
+    cert.lower = std::max(cert.lower, cleared);
   }
   return cert;
 }

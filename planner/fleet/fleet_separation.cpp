@@ -9,9 +9,16 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 
 namespace phplan {
+namespace {
+
+constexpr double kTolerance = 1e-9;
+constexpr double kEncloseFactor = 2;
+
+}  // namespace
 
 std::vector<std::pair<int, int>> close_pairs(const std::vector<std::array<double, 4>>& boxes, double threshold) {
   std::vector<int> order(boxes.size());
@@ -50,11 +57,18 @@ FleetSeparation check_separation(const std::vector<std::span<const PHQuintic<dou
   std::vector<std::array<double, 4>> boxes;
   for (const auto& p : paths) boxes.push_back(path_box(p));
 
+  // Each pair is first only decided (an enclosure as wide as the proof leaves it); the pairs
+  // that may attain the fleet's minimum are enclosed to kTolerance when it is within
+  // kEncloseFactor of the requirement.
   std::map<std::pair<int, int>, SeparationCertificate> certified;
+  std::set<std::pair<int, int>> enclosed;
+  const auto certify = [&](const std::pair<int, int>& pr, double tolerance) {
+    return certify_separation(paths[pr.first], paths[pr.second], required, tolerance,
+                              SeparationSpeeds{speed(pr.first), speed(pr.second)});
+  };
   const auto check = [&](const std::pair<int, int>& pr) {
     if (certified.count(pr)) return;
-    certified.emplace(pr, certify_separation(paths[pr.first], paths[pr.second], required, 1e-9,
-                                                 SeparationSpeeds{speed(pr.first), speed(pr.second)}));
+    certified.emplace(pr, certify(pr, INFINITY));
     ++out.exact_pairs;
   };
   for (const auto& pr : close_pairs(boxes, required)) check(pr);
@@ -73,7 +87,17 @@ FleetSeparation check_separation(const std::vector<std::span<const PHQuintic<dou
                                        [](const auto& a, const auto& b) { return a.second.upper < b.second.upper; });
     const std::size_t before = certified.size();
     for (const auto& pr : close_pairs(boxes, best->second.upper)) check(pr);
-    if (certified.size() == before) {
+    if (certified.size() != before) continue;
+    // A failing fleet keeps its decisions (each failure has its witness).
+    bool refined = false;
+    const double least_upper = best->second.upper;
+    if (out.failing.empty() && least_upper < kEncloseFactor * required)
+      for (auto& [pr, cert] : certified)
+        if (cert.lower < least_upper - kTolerance && enclosed.insert(pr).second) {
+          cert = certify(pr, kTolerance);
+          refined = true;
+        }
+    if (!refined) {
       // The enclosure of the minimum over all pairs: the least lower bound among the pairs
       // that could attain it, the least upper bound.
       SeparationCertificate tight = best->second;

@@ -20,7 +20,9 @@ struct FleetSeparation {
   std::vector<std::pair<int, int>> failing;
   // The certificate of the pair attaining the fleet's minimum separation: its enclosure is of
   // the minimum over all pairs (every pair not certified individually has a box distance at
-  // least its upper end).
+  // least its upper end). Pairs are first only decided; the enclosure is 1e-9 wide when every
+  // pair holds and the minimum is below twice `required`, else as wide as the decisions left
+  // it (lower >= required when certified).
   std::optional<SeparationCertificate> tightest;
   std::pair<int, int> tightest_pair{-1, -1};
   long exact_pairs = 0;  // pairs that needed the certificate (the rest: boxes far enough apart)

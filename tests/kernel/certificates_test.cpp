@@ -1,6 +1,7 @@
 // Certificates on adversarial cases whose answers are known exactly.
 #include "certificates.h"
 #include "hermite.h"
+#include "measures.h"
 #include "offset.h"
 
 #include <gtest/gtest.h>
@@ -289,4 +290,42 @@ TEST(SeparationCertificate, UnequalSpeedsOnStraightPaths) {
   EXPECT_GE(slow.upper, std::sqrt(37.0));
   EXPECT_THROW(certify_separation(a, b, 1.0, 1e-9, {0, 1}), std::invalid_argument);
   EXPECT_THROW(certify_separation(a, b, 1.0, 1e-9, {1, std::numeric_limits<double>::infinity()}), std::invalid_argument);
+}
+
+// Translated copies at one speed keep the constant offset p0_a - p0_b: the minimum is exact
+// (no subdivision), for single curves and for chains segment by segment.
+TEST(SeparationCertificate, TranslatedCopiesAreExact) {
+  const PHQuintic<double> bend({0, 0}, {1, 0.5}, {0.25, 1}, {-0.5, 1.25});
+  const PHQuintic<double> lane({3, 4}, bend.preimage()[0], bend.preimage()[1], bend.preimage()[2]);
+  const SeparationCertificate at_five = certify_separation(bend, lane, 5.0, 1e-9, {2, 2});
+  EXPECT_TRUE(at_five.certified);  // exactly 5 apart: ">= 5" holds
+  EXPECT_EQ(at_five.nodes, 0);
+  EXPECT_LE(at_five.lower, 5.0);
+  EXPECT_GE(at_five.upper, 5.0);
+  EXPECT_LE(at_five.upper - at_five.lower, 4 * std::numeric_limits<double>::epsilon() * 5);
+  const SeparationCertificate above = certify_separation(bend, lane, std::nextafter(5.0, 6.0));
+  EXPECT_FALSE(above.certified);
+  ASSERT_TRUE(above.witness_time);
+  EXPECT_EQ(*above.witness_time, 0.0);
+  // Unequal speeds are not translations in time: the general search decides them.
+  EXPECT_GT(certify_separation(bend, lane, 4.0, 1e-9, {1, 2}).nodes, 0);
+
+  // Chains: segment 2 of b is shifted a little further, 3 - 2^-20 in x instead of 3.
+  const PHQuintic<double> second({1, 1}, {0.5, 0.5}, {0.5, 0.25}, {0.75, 0});
+  const std::vector<PHQuintic<double>> a{bend, second};
+  const std::vector<PHQuintic<double>> b{lane, PHQuintic<double>({1 + 3 - 0x1p-20, 1 + 4}, second.preimage()[0],
+                                                                 second.preimage()[1], second.preimage()[2])};
+  const double nearer = std::hypot(3 - 0x1p-20, 4.0);
+  const SeparationCertificate chain = certify_separation(std::span(a), std::span(b), 4.9);
+  EXPECT_TRUE(chain.certified);
+  EXPECT_LE(chain.lower, nearer);
+  EXPECT_GE(chain.upper, nearer);
+  EXPECT_LT(chain.upper, 5.0);
+  const SeparationCertificate refuted = certify_separation(std::span(a), std::span(b), 5.0);
+  EXPECT_FALSE(refuted.certified);
+  ASSERT_TRUE(refuted.witness_time);
+  // The witness lies on the second segment's time range.
+  const double first_length = exact_arc_length(bend);
+  EXPECT_GT(*refuted.witness_time, first_length);
+  EXPECT_LT(*refuted.witness_time, first_length + exact_arc_length(second));
 }

@@ -371,5 +371,46 @@ TEST(FleetSeparation, BroadPhaseDecidesAsAllPairsDo) {
   EXPECT_LT(fleet.exact_pairs, 66);  // the broad phase spared some pairs
 }
 
+// A formation: copies of one path in lanes, alternately translated and mirrored about the
+// lane's axis (mirrored copies are not translations, so their pairs are searched).
+std::vector<PHQuintic<double>> formation(int n, double lane) {
+  const auto bend = hermite_least_energy(pose_hermite({0, 0, 1.5707963267948966}, {30, 40, 1.0471975511965976}, 50, 50));
+  std::vector<PHQuintic<double>> out;
+  for (int i = 0; i < n; ++i) {
+    auto w = bend.preimage();
+    // Mirroring x -> -x maps r' = w^2 to -conj(w^2) = (i conj w)^2.
+    if (i % 2) for (auto& z : w) z = {z.im, z.re};
+    out.emplace_back(Complex<double>{lane * i + (i % 2 ? 30 : 0), 0.0}, w[0], w[1], w[2]);
+  }
+  return out;
+}
+
+TEST(FleetSeparation, WideMarginsAreDecidedNotEnclosed) {
+  const std::vector<PHQuintic<double>> paths = formation(6, 40);
+  std::vector<std::span<const PHQuintic<double>>> spans;
+  for (const auto& p : paths) spans.emplace_back(&p, 1);
+  // Far above the requirement: every pair is proven, the enclosure is only the proof's.
+  const FleetSeparation loose = check_separation(spans, 1.0);
+  EXPECT_TRUE(loose.failing.empty());
+  ASSERT_TRUE(loose.tightest);
+  EXPECT_TRUE(loose.tightest->certified);
+  EXPECT_GE(loose.tightest->lower, 1.0);
+  // Near it (the minimum within twice the requirement): enclosed to 1e-9, and the same
+  // minimum as each pair's own enclosure.
+  const SeparationCertificate exact = certify_separation(paths[loose.tightest_pair.first], paths[loose.tightest_pair.second], 1.0);
+  double least = INFINITY;
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    for (std::size_t j = i + 1; j < paths.size(); ++j) least = std::min(least, certify_separation(paths[i], paths[j], 1.0).upper);
+  EXPECT_LE(loose.tightest->lower, least);
+  EXPECT_GE(loose.tightest->upper, exact.lower);
+  const double required = 0.75 * least;
+  const FleetSeparation tight = check_separation(spans, required);
+  ASSERT_TRUE(tight.tightest);
+  EXPECT_TRUE(tight.tightest->certified);
+  EXPECT_LE(tight.tightest->upper - tight.tightest->lower, 1e-9 + 4 * std::numeric_limits<double>::epsilon() * least);
+  EXPECT_LE(tight.tightest->lower, least);
+  EXPECT_GE(tight.tightest->upper + 1e-9, least);
+}
+
 }  // namespace
 }  // namespace phplan
