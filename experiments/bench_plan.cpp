@@ -4,7 +4,8 @@
 // slopes (goals: <= 1.1 in N, <= 0.5 in M). A formation family (N copies of one pose pair in
 // lanes 3x the separation apart, all translated or every other one mirrored, with and without
 // zones along the formation's edges) gives the per-UAV cost against a lone UAV's (goal <= 2x)
-// and its log-log slope in N (goal <= 1.1).
+// and its log-log slope in N (goal <= 1.1), in CPU time (planning is single-threaded; the
+// shared machine's load moves wall time by 3x).
 #include "planted_fleet.h"
 #include "plan.h"
 #include "zone_index.h"
@@ -118,7 +119,7 @@ class TableReporter : public benchmark::ConsoleReporter {
       int zones = 0, mirrored = 0;
       if (std::sscanf(args.c_str(), "BM_Plan/%d/%d", &n, &m) == 2) g_timings[{n, m}].plan_seconds = r.GetAdjustedRealTime() / 1e3;
       if (std::sscanf(args.c_str(), "BM_Formation/%d/%d/%d", &n, &zones, &mirrored) == 3)
-        g_formation[{n, zones, mirrored}].plan_seconds = r.GetAdjustedRealTime() / 1e3;
+        g_formation[{n, zones, mirrored}].plan_seconds = r.GetAdjustedCPUTime() / 1e3;
     }
     ConsoleReporter::ReportRuns(runs);
   }
@@ -126,7 +127,7 @@ class TableReporter : public benchmark::ConsoleReporter {
 
 void print_formation_table() {
   if (g_formation.empty()) return;
-  std::printf("\n%6s %6s %9s %12s %14s %14s %14s %8s\n", "N", "zones", "mirrored", "plan [s]", "per UAV [ms]",
+  std::printf("\n%6s %6s %9s %12s %14s %14s %14s %8s\n", "N", "zones", "mirrored", "CPU [s]", "per UAV [ms]",
               "x lone UAV", "sep. lower", "solved");
   for (const auto& [key, t] : g_formation) {
     const auto lone = g_formation.find({1, key[1], key[2]});

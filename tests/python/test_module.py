@@ -203,6 +203,12 @@ def test_refuted_certificates_carry_witnesses(sample_report):
     assert not clear.certified and clear.upper < 0 and clear.witness_t is not None
     with pytest.raises(phplan.InputError, match=r"zones\[0\]\.circle\.radius"):
         phplan.certify_clearance(curve, [{"id": "z", "circle": {"center": [0, 0], "radius": -1}}], 0.0)
+    # One path flown twice, at speeds 1 and 2: together at the start, then apart.
+    sep = phplan.certify_separation(curve, curve, 0.5, speed_a=1.0, speed_b=2.0)
+    assert not sep.certified and 0 <= sep.lower <= sep.upper <= 1e-9 and sep.witness_time is not None
+    assert sep.witness_s == sep.witness_time  # a's arc length at speed 1
+    with pytest.raises(ValueError):
+        phplan.certify_separation(curve, curve, 0.5, speed_a=0.0)
 
 
 def test_hermite_gives_four_branches_reaching_the_goal():
