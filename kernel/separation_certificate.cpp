@@ -1,7 +1,8 @@
-// Separation certificate: branch and bound over arc-length (time) intervals. An s-interval maps
-// to a t-interval on each path (t(s) is monotone; the ends are verified by interval evaluation
-// of s(t)), whose control hull bounds the positions. Lower bounds: the boxes' distance and a
-// second-order bound from the relative motion; upper bounds: interval positions at one instant.
+// Separation certificate: branch and bound over time intervals. A time interval maps to an
+// arc-length interval on each path (s = v tau, rounded outward) and that to a t-interval
+// (t(s) is monotone; the ends are verified by interval evaluation of s(t)), whose control hull
+// bounds the positions. Lower bounds: the boxes' distance and a second-order bound from the
+// relative motion; upper bounds: interval positions at one instant.
 #include "certificates.h"
 #include "curve_piece.h"
 #include "measures.h"
@@ -63,11 +64,14 @@ struct Segment {
       CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
       t = s <= 0 ? 0.0 : s >= inverse.length() ? 1.0 : inverse(s);
     }
-    for (int k = 0; k < 64; ++k) {
+    // Steps doubling from about an ulp: where sigma nearly vanishes the interval value of s(t)
+    // is wider than sigma times many ulps of t, and t must move by that much (within 2x).
+    double step = 4e-16;
+    for (int k = 0; k < 64; ++k, step *= 2) {
       const Interval v = length(Interval(t));
       if (below ? v.sup() <= s : v.inf() >= s) return t;
       if (below ? t == 0.0 : t == 1.0) return t;
-      t = below ? std::max(0.0, std::nextafter(t, -1.0) - 4e-16 * k * k) : std::min(1.0, std::nextafter(t, 2.0) + 4e-16 * k * k);
+      t = below ? std::max(0.0, std::nextafter(t, -1.0) - step) : std::min(1.0, std::nextafter(t, 2.0) + step);
     }
     return below ? 0.0 : 1.0;
   }
@@ -169,19 +173,68 @@ struct Node {
   bool operator<(const Node& o) const { return lower > o.lower; }
 };
 
+bool same_preimage(const PHQuintic<double>& a, const PHQuintic<double>& b) {
+  for (int j = 0; j < 3; ++j)
+    if (a.preimage()[j].re != b.preimage()[j].re || a.preimage()[j].im != b.preimage()[j].im) return false;
+  return true;
+}
+
+// Translated copies flown at one speed (segment by segment the same preimage): their s(t)
+// agree, so at every instant both are at the same parameter of their segment k, and
+// r_a - r_b is the constant p0_a^k - p0_b^k there. The minimum is then exact.
+std::optional<SeparationCertificate> translated_separation(std::span<const PHQuintic<double>> a,
+                                                           std::span<const PHQuintic<double>> b, double required,
+                                                           SeparationSpeeds speeds) {
+  if (speeds.a != speeds.b || a.size() != b.size()) return std::nullopt;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (!same_preimage(a[k], b[k])) return std::nullopt;
+  std::optional<Rational> least;
+  std::size_t closest = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Rational dx = Rational(a[k].start().re) - Rational(b[k].start().re);
+    const Rational dy = Rational(a[k].start().im) - Rational(b[k].start().im);
+    const Rational d2 = dx * dx + dy * dy;
+    if (!least || d2 < *least) { least = d2; closest = k; }
+  }
+  SeparationCertificate cert;
+  cert.required = required;
+  const Interval distance = CGAL::sqrt(to_interval(*least));
+  cert.lower = distance.inf();
+  cert.upper = distance.sup();
+  cert.certified = required <= 0 || Rational(required) * Rational(required) <= *least;
+  if (!cert.certified) {
+    // An instant on segment `closest`: its start (time 0 on the first), else the middle of its
+    // time range (joints enclosed from the exact sums of the lengths).
+    double s = 0;
+    if (closest > 0) {
+      Rational before(0);
+      for (std::size_t k = 0; k < closest; ++k) before += a[k].convert<Rational>().arc_length();
+      const Rational mid = before + a[closest].convert<Rational>().arc_length() / 2;
+      s = mid.get_d();
+    }
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+    cert.witness_time = s / speeds.a;
+    cert.witness_s = speeds.a * *cert.witness_time;
+  }
+  return cert;
+}
+
 }  // namespace
 
 SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b, double required,
-                                         double tolerance) {
-  return certify_separation(std::span(&a, 1), std::span(&b, 1), required, tolerance);
+                                         double tolerance, SeparationSpeeds speeds) {
+  return certify_separation(std::span(&a, 1), std::span(&b, 1), required, tolerance, speeds);
 }
 
 SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, std::span<const PHQuintic<double>> b,
-                                         double required, double tolerance) {
+                                         double required, double tolerance, SeparationSpeeds speeds) {
   if (a.empty() || b.empty()) throw std::invalid_argument("certify_separation: a path needs at least one segment");
+  for (double v : {speeds.a, speeds.b})
+    if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument("certify_separation: speeds must be finite and > 0");
+  CGAL::Protect_FPU_rounding<true> upward;
+  if (auto exact = translated_separation(a, b, required, speeds)) return *exact;
   SeparationCertificate cert;
   cert.required = required;
-  CGAL::Protect_FPU_rounding<true> upward;
   const Chain pa(a), pb(b);
   // Positions are binary64 values of magnitude up to the paths' extent: an enclosure cannot be
   // narrower than a few of their ulps (at 1e12 one ulp is 1.2e-4).
@@ -189,45 +242,63 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
   double magnitude = 0;
   for (double v : {ba[0], ba[1], ba[2], ba[3], bb[0], bb[1], bb[2], bb[3]}) magnitude = std::max(magnitude, std::abs(v));
   tolerance = std::max(tolerance, kUlpsOfMagnitude * std::numeric_limits<double>::epsilon() * magnitude);
-  // The common flight time: up to the shorter length (rounded up; t is clamped to [0, 1], so a
+  // The common flight time: until the first arrival (rounded up; t is clamped to [0, 1], so a
   // rounding excess adds only the end point, which is a real position).
-  const double horizon = std::min(pa.length().sup(), pb.length().sup());
-
-  double ub = kInf, ub_s = 0;
-  const auto evaluate = [&](double s) {
-    const double d = box_max_distance(pa.box_over(s, s), pb.box_over(s, s));
-    if (d < ub) { ub = d; ub_s = s; }
+  const Interval va(speeds.a), vb(speeds.b);
+  const double horizon = std::min((pa.length() / va).sup(), (pb.length() / vb).sup());
+  // Each path's arc lengths over the times [tau0, tau1] (outward; exact at unit speed).
+  const auto along = [](const Interval& v, double tau0, double tau1) {
+    return std::pair{(v * Interval(tau0)).inf(), (v * Interval(tau1)).sup()};
   };
-  // Both fly at unit speed, so within one segment of each path D(s) = r_a - r_b has
-  // |D''| <= |kappa_a| + |kappa_b| <= bound and D(s_m + u) lies within bound u^2 / 2 of the
-  // segment D(s_m) + u D'(s_m), |u| <= h / 2: a second-order lower bound, with the boxes'
-  // first-order one as a fallback (and the only one across a joint).
-  double kappa_bound = 0;
+  const auto boxes_over = [&](double tau0, double tau1) {
+    const auto [a0, a1] = along(va, tau0, tau1);
+    const auto [b0, b1] = along(vb, tau0, tau1);
+    return std::pair{pa.box_over(a0, a1), pb.box_over(b0, b1)};
+  };
+
+  double ub = kInf, ub_time = 0;
+  const auto evaluate = [&](double tau) {
+    const auto [box_a, box_b] = boxes_over(tau, tau);
+    const double d = box_max_distance(box_a, box_b);
+    if (d < ub) { ub = d; ub_time = tau; }
+  };
+  // Within one segment of each path D(tau) = r_a(v_a tau) - r_b(v_b tau) has
+  // D' = v_a T_a - v_b T_b and |D''| <= v_a^2 |kappa_a| + v_b^2 |kappa_b| <= bound, so
+  // D(tau_m + u) lies within bound u^2 / 2 of the segment D(tau_m) + u D'(tau_m), |u| <= h / 2:
+  // a second-order lower bound, with the boxes' first-order one as a fallback (and the only one
+  // across a joint).
+  std::array<double, 2> kappa_bounds{0, 0};
   {
     CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-    for (const auto& path : {a, b}) {
-      double path_bound = 0;
-      for (const auto& c : path) path_bound = std::max(path_bound, certify_curvature(c, 0, 1e-3).upper);
-      kappa_bound += path_bound;
-    }
+    for (int k = 0; k < 2; ++k)
+      for (const auto& c : k == 0 ? a : b) kappa_bounds[k] = std::max(kappa_bounds[k], certify_curvature(c, 0, 1e-3).upper);
   }
-  const auto lower_of = [&](double s0, double s1) {
-    const double boxes = box_distance(pa.box_over(s0, s1), pb.box_over(s0, s1));
-    const auto ka = pa.segment_of(s0, s1), kb = pb.segment_of(s0, s1);
+  const auto acceleration_bound = [&](double kappa_a, double kappa_b) {
+    return (va * va * Interval(kappa_a) + vb * vb * Interval(kappa_b)).sup();
+  };
+  const double global_acceleration = acceleration_bound(kappa_bounds[0], kappa_bounds[1]);
+  const auto lower_of = [&](double tau0, double tau1) {
+    const auto [box_a, box_b] = boxes_over(tau0, tau1);
+    const double boxes = box_distance(box_a, box_b);
+    const auto [sa0, sa1] = along(va, tau0, tau1);
+    const auto [sb0, sb1] = along(vb, tau0, tau1);
+    const auto ka = pa.segment_of(sa0, sa1), kb = pb.segment_of(sb0, sb1);
     if (!ka || !kb) return std::max(0.0, boxes);
     const Segment& sa = pa.segments[*ka];
     const Segment& sb = pb.segments[*kb];
-    const auto [a0, a1] = pa.local(*ka, s0, s1);
-    const auto [b0, b1] = pb.local(*kb, s0, s1);
-    const double sm = 0.5 * (s0 + s1);
-    const auto [am0, am1] = pa.local(*ka, sm, sm);
-    const auto [bm0, bm1] = pb.local(*kb, sm, sm);
-    const Interval half = (Interval(s1) - Interval(s0)) / 2;
+    const auto [a0, a1] = pa.local(*ka, sa0, sa1);
+    const auto [b0, b1] = pb.local(*kb, sb0, sb1);
+    const double tau_m = 0.5 * (tau0 + tau1);
+    const auto [sam0, sam1] = along(va, tau_m, tau_m);
+    const auto [sbm0, sbm1] = along(vb, tau_m, tau_m);
+    const auto [am0, am1] = pa.local(*ka, sam0, sam1);
+    const auto [bm0, bm1] = pb.local(*kb, sbm0, sbm1);
+    const Interval half = (Interval(tau1) - Interval(tau0)) / 2;
     const auto [xa, ta] = sa.state_over(am0, am1);
     const auto [xb, tb] = sb.state_over(bm0, bm1);
-    const Complex<Interval> d = xa - xb, dd = ta - tb;
-    const double local = sa.curvature_bound_over(a0, a1) + sb.curvature_bound_over(b0, b1);
-    const Interval slack = half * half / 2 * Interval(std::isfinite(local) ? std::min(local, kappa_bound) : kappa_bound);
+    const Complex<Interval> d = xa - xb, dd = va * ta - vb * tb;
+    const double local = acceleration_bound(sa.curvature_bound_over(a0, a1), sb.curvature_bound_over(b0, b1));
+    const Interval slack = half * half / 2 * Interval(std::isfinite(local) ? std::min(local, global_acceleration) : global_acceleration);
     const double taylor = (Interval(origin_segment_lower(d - half * dd, d + half * dd)) - slack).inf();
     return std::max({0.0, boxes, taylor});
   };
@@ -261,10 +332,14 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
   }
   // The enclosure straddles the margin: refine the pieces below it until each clears it or a
   // closer instant turns up. Separation met with exact equality stays undecided (no witness).
+  double cleared = ub;  // the least lower bound of the pieces that cleared the margin
   for (long budget = kDecisionBudget; !settled.empty() && ub >= required;) {
     const Node n = settled.back();
     settled.pop_back();
-    if (n.lower >= required) continue;
+    if (n.lower >= required) {
+      cleared = std::min(cleared, n.lower);
+      continue;
+    }
     const double mid = 0.5 * (n.s0 + n.s1);
     if (budget-- <= 0 || !(mid > n.s0 && mid < n.s1)) return cert;
     ++cert.nodes;
@@ -273,10 +348,13 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
       settled.push_back({std::max(n.lower, lower_of(s0, s1)), s0, s1});
   }
   cert.upper = ub;
-  if (ub < required) cert.witness_s = ub_s;
-  else {
+  if (ub < required) {
+    cert.witness_time = ub_time;
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+    cert.witness_s = speeds.a * ub_time;
+  } else {
     cert.certified = true;
-    cert.lower = std::max(cert.lower, required);
+    cert.lower = std::max(cert.lower, cleared);
   }
   return cert;
 }
