@@ -92,7 +92,7 @@ std::pair<std::string, Scenario> scenario_of(const PlanCommand& cmd) {
     return {text, parse_scenario(parse_json_text(text, "(embedded default scenario)"))};
   }
   std::string text = read_text_file(cmd.scenario_path);
-  return {text, load_json_text(text, cmd.scenario_path, parse_scenario)};
+  return {text, load_json_text(text, cmd.scenario_path, [](const nlohmann::json& doc) { return parse_scenario(doc); })};
 }
 
 int run_plan(const PlanCommand& cmd) {
@@ -127,7 +127,7 @@ int run_plan(const PlanCommand& cmd) {
 }
 
 int run_verify(const std::string& scenario_path, const std::string& report_path, bool json) {
-  const Scenario scenario = load_scenario(scenario_path);
+  const Scenario scenario = load_scenario(scenario_path, UnsafeEnds::accept);  // judged, not refused
   const PlanReport report = load_report(report_path);
   const Verification v = verify_report(scenario, report);
   if (json) {

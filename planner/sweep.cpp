@@ -91,7 +91,7 @@ SweepRow plan_one(const fs::path& file, const fs::path& dir, const SweepOptions&
   try {
     const std::string text = read_text_file(file.string());
     if (auto done = done_row(dir, stem, text, to_string(options.mode))) return *done;
-    const Scenario scenario = load_json_text(text, file.string(), parse_scenario);
+    const Scenario scenario = load_json_text(text, file.string(), [](const nlohmann::json& doc) { return parse_scenario(doc); });
     PlanOptions plan_options;
     plan_options.mode = options.mode;
     const auto begin = std::chrono::steady_clock::now();
@@ -202,7 +202,7 @@ SweepSummary merge_sweep(const std::string& output_dir, const std::string& scena
         if (auto done = done_row(fs::path(output_dir) / stem, stem, text, std::nullopt)) {
           row = *done;
         } else {
-          load_json_text(text, file.string(), parse_scenario);  // bad input has no plan: say why
+          load_json_text(text, file.string(), [](const nlohmann::json& doc) { return parse_scenario(doc); });  // bad input has no plan: say why
           row = failure_row(stem, SweepStatus::missing, "no plan in " + (fs::path(output_dir) / stem).string());
         }
       } catch (const InputError& e) {

@@ -136,10 +136,15 @@ PYBIND11_MODULE(_phplan, m) {
       .def("__len__", [](const ZoneList& z) { return z.zones.size(); });
 
   py::class_<Scenario>(m, "Scenario", "A validated scenario (../shared/spec/scenario.md).")
-      .def_static("load", &load_scenario, py::arg("path"), "Reads and validates a scenario file.")
-      .def_static("from_json", [](const std::string& text, const std::string& source) {
-        return load_json_text(text, source, parse_scenario);
-      }, py::arg("text"), py::arg("source") = "(scenario)")
+      .def_static("load", [](const std::string& path, bool accept_unsafe_ends) {
+        return load_scenario(path, accept_unsafe_ends ? UnsafeEnds::accept : UnsafeEnds::reject);
+      }, py::arg("path"), py::arg("accept_unsafe_ends") = false,
+        "Reads and validates a scenario file (accept_unsafe_ends: a start or goal within its safety margin of a zone "
+        "is kept for verification, not an InputError).")
+      .def_static("from_json", [](const std::string& text, const std::string& source, bool accept_unsafe_ends) {
+        const UnsafeEnds ends = accept_unsafe_ends ? UnsafeEnds::accept : UnsafeEnds::reject;
+        return load_json_text(text, source, [ends](const nlohmann::json& doc) { return parse_scenario(doc, ends); });
+      }, py::arg("text"), py::arg("source") = "(scenario)", py::arg("accept_unsafe_ends") = false)
       .def_readonly("name", &Scenario::name)
       .def_readonly("separation", &Scenario::separation)
       .def_readonly("warnings", &Scenario::warnings)

@@ -559,7 +559,7 @@ ZoneList parse_zones(const nlohmann::json& zs) {
   return list;
 }
 
-Scenario parse_scenario(const nlohmann::json& doc) {
+Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
   const std::string root;
   object(doc, root);
   only_keys(doc, root, {"name", "defaults", "uavs", "zones", "separation"});
@@ -595,10 +595,6 @@ Scenario parse_scenario(const nlohmann::json& doc) {
     if (const json* v = optional(u, "safety_margin")) spec.safety_margin = non_negative(*v, member(p, "safety_margin"));
     else if (default_ds) spec.safety_margin = *default_ds;
     else fail(member(p, "safety_margin"), "missing (and no defaults.safety_margin)");
-    if (spec.safety_margin <= spec.min_turn_radius)
-      sc.warnings.push_back(p + " (" + string_literal(spec.id) + "): safety_margin " + num(spec.safety_margin) +
-                            " <= min_turn_radius " + num(spec.min_turn_radius) +
-                            "; the seed paper asks d_s > rho (its eq. 18)");
     sc.uavs.push_back(std::move(spec));
   }
 
@@ -607,12 +603,23 @@ Scenario parse_scenario(const nlohmann::json& doc) {
     sc.zones = std::move(zones.zones);
     sc.zone_ids = std::move(zones.ids);
   }
+  // The paper's d_s > rho is about passing zones; without any it says nothing.
+  if (!sc.zones.empty())
+    for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
+      const UavSpec& spec = sc.uavs[i];
+      if (spec.safety_margin <= spec.min_turn_radius)
+        sc.warnings.push_back(element("uavs", i) + " (" + string_literal(spec.id) + "): safety_margin " +
+                              num(spec.safety_margin) + " <= min_turn_radius " + num(spec.min_turn_radius) +
+                              "; the seed paper asks d_s > rho (its eq. 18)");
+    }
 
   if (const json* s = optional(doc, "separation")) sc.separation = non_negative(*s, "separation");
-  require_safe_ends(sc);
+  if (ends == UnsafeEnds::reject) require_safe_ends(sc);
   return sc;
 }
 
-Scenario load_scenario(const std::string& path) { return load_json_file(path, parse_scenario); }
+Scenario load_scenario(const std::string& path, UnsafeEnds ends) {
+  return load_json_file(path, [ends](const nlohmann::json& doc) { return parse_scenario(doc, ends); });
+}
 
 }  // namespace phplan

@@ -63,12 +63,17 @@ struct ZoneList {
 };
 ZoneList parse_zones(const nlohmann::json& zones);
 
-// Validates and converts a parsed scenario document: every rule of scenario.md, and a start or
-// goal that no path can leave or reach safely (inside a zone, or closer to one than the UAV's
-// safety margin; decided exactly) is bad input at uavs[i].start / .goal. Throws InputError.
-Scenario parse_scenario(const nlohmann::json& doc);
+// A start or goal that no path can leave or reach safely (inside a zone, or closer to one than
+// the UAV's safety margin; decided exactly): bad input for planning (`reject`: an InputError at
+// uavs[i].start / .goal), a claim to judge for verification (`accept`: `verify` reports the
+// clearance that fails).
+enum class UnsafeEnds { reject, accept };
+
+// Validates and converts a parsed scenario document: every rule of scenario.md, and the ends'
+// safety as `ends` says. Throws InputError.
+Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends = UnsafeEnds::reject);
 // Reads, parses (duplicate keys are errors too) and validates a scenario file. Throws InputError.
-Scenario load_scenario(const std::string& path);
+Scenario load_scenario(const std::string& path, UnsafeEnds ends = UnsafeEnds::reject);
 // The built-in sample scenario (planner/io/default_scenario.json, embedded at configure time).
 std::string_view default_scenario_json();
 

@@ -41,13 +41,15 @@ __all__ = [
 ]
 
 
-def scenario(source):
-    """A validated Scenario from a dict, a path (str or os.PathLike) or a Scenario."""
+def scenario(source, accept_unsafe_ends=False):
+    """A validated Scenario from a dict, a path (str or os.PathLike) or a Scenario. With
+    accept_unsafe_ends, a start or goal within its safety margin of a zone is kept (for verify,
+    which judges it) rather than raised as InputError."""
     if isinstance(source, Scenario):
         return source
     if isinstance(source, Mapping):
-        return Scenario.from_json(json.dumps(source), "(scenario dict)")
-    return Scenario.load(os.fspath(source))
+        return Scenario.from_json(json.dumps(source), "(scenario dict)", accept_unsafe_ends)
+    return Scenario.load(os.fspath(source), accept_unsafe_ends)
 
 
 def default_scenario():
@@ -68,7 +70,7 @@ def verify(scenario_source, report):
     else:
         source = os.fspath(report)
         text = _phplan.read_text_file(source)
-    return _phplan.verify_json(scenario(scenario_source), text, source)
+    return _phplan.verify_json(scenario(scenario_source, accept_unsafe_ends=True), text, source)
 
 
 def certify_clearance(curve, zones, required, tolerance=1e-9):

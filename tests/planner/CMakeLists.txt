@@ -24,6 +24,9 @@ phplan_cli_test(verify_unknown_key 2 "uavs\\[0\\]\\.goal\\.heading_dg: unknown k
 phplan_cli_test(verify_foreign_chain_ok 0 "all claims hold" verify ${data}/reversal-scenario.json ${data}/reversal-chain-foreign.json)
 phplan_cli_test(verify_chain_broken_joint 1 "joint 1 \\(segments\\[1\\] -> segments\\[2\\]\\) is not G2: curvature gap"
                 verify ${data}/reversal-scenario.json ${data}/reversal-chain-broken.json)
+# A start within its safety margin of a zone: judged (the other UAV's certificates printed too).
+phplan_cli_test(verify_unsafe_start_judged 1 "A .* ok, -.*B .*FAIL.*FAILED: B: clearance 0.754702[0-9]* not certified.*zone Y"
+                verify ${data}/near-zone-scenario.json ${data}/near-zone-report-foreign.json)
 phplan_cli_test(verify_missing_file 2 "no-such-report\\.json" verify ${data}/gentle-scenario.json ${data}/no-such-report.json)
 
 # `phplan plan` end to end: what it leaves in the output directory for each outcome.
@@ -47,3 +50,4 @@ phplan_plan_test(missing_scenario 2 NOTHING ARGS ${data}/no-such-scenario.json O
 phplan_plan_test(bad_mode 2 NOTHING ARGS --mode best)
 phplan_plan_test(bad_dt 2 NOTHING ARGS --dt 0 OUTPUT "--dt")
 phplan_plan_test(bad_speed 2 NOTHING ARGS --speed nan OUTPUT "--speed")
+phplan_plan_test(unsafe_start 2 NOTHING ARGS ${data}/near-zone-scenario.json OUTPUT "uavs\\[1\\]\\.start: .*no path can be safe")

@@ -11,7 +11,7 @@ namespace {
 
 using nlohmann::json;
 
-const std::string kPlannerDir = std::string(PHPLAN_SOURCE_DIR) + "/planner";
+const std::string kPlannerDir = std::string(PHPLAN_SOURCE_DIR) + "/planner/io";
 
 // The example of the spec (/work/shared/spec/scenario.md), which the tests mutate; kept here,
 // not taken from planner/io/default_scenario.json, which may change.
@@ -169,6 +169,24 @@ TEST(Scenario, WarnsWhenSafetyMarginDoesNotExceedTurnRadius) {
   sc = parse_scenario(doc);
   ASSERT_EQ(sc.warnings.size(), 2u);
   EXPECT_NE(sc.warnings[0].find("UAV1"), std::string::npos) << sc.warnings[0];
+}
+
+TEST(Scenario, NoSafetyMarginWarningWithoutZones) {
+  json doc = sample();
+  doc["uavs"][1]["safety_margin"] = 3.0;  // d_s == rho, but nothing to keep clear of
+  doc.erase("zones");
+  EXPECT_TRUE(parse_scenario(doc).warnings.empty());
+  doc["zones"] = json::array();
+  EXPECT_TRUE(parse_scenario(doc).warnings.empty());
+}
+
+TEST(Scenario, UnsafeEndsAreAcceptedOnlyWhenAsked) {
+  json doc = sample();
+  doc["uavs"][0]["start"] = {{"x", 12}, {"y", 8}, {"heading_deg", 0}};  // inside Z1
+  EXPECT_THROW(parse_scenario(doc), InputError);
+  const Scenario sc = parse_scenario(doc, UnsafeEnds::accept);
+  EXPECT_EQ(sc.uavs[0].start.x, 12);
+  EXPECT_EQ(sc.uavs.size(), 2u);
 }
 
 TEST(Scenario, HeadingsAreReducedToRadians) {

@@ -130,3 +130,43 @@ TEST(Verify, SampleScenarioInitialPathsFailAsInThePaper) {
   EXPECT_EQ(v.separations.size(), 1u);
   for (const VerifiedUav& u : v.uavs) EXPECT_TRUE(u.pose_ok);
 }
+
+// A well-formed scenario whose UAV B starts 0.7547 from zone Y, inside its safety margin
+// 0.75470246: no path can be safe, which `plan` refuses as bad input and `verify` judges.
+nlohmann::json near_zone_scenario() {
+  return nlohmann::json::parse(R"({
+    "name": "near-zone", "defaults": {"min_turn_radius": 3.0, "safety_margin": 0.75470246},
+    "uavs": [{"id": "A", "start": {"x": 0, "y": 0, "heading_deg": 0}, "goal": {"x": 20, "y": 5, "heading_deg": 0}},
+             {"id": "B", "start": {"x": 0, "y": 27.2453, "heading_deg": 0}, "goal": {"x": 20, "y": 32.2453, "heading_deg": 0}}],
+    "zones": [{"id": "Z", "circle": {"center": [10, -6], "radius": 2.0}},
+              {"id": "Y", "circle": {"center": [0, 30], "radius": 2.0}}]})");
+}
+
+TEST(Verify, StartWithinTheSafetyMarginIsJudgedNotRefused) {
+  EXPECT_THROW(parse_scenario(near_zone_scenario()), InputError);  // planning refuses it
+  const Scenario s = parse_scenario(near_zone_scenario(), UnsafeEnds::accept);
+  PlanReport r;
+  for (const UavSpec& u : s.uavs) {
+    UavReport entry;
+    entry.id = u.id;
+    entry.segments = {hermite_least_energy(pose_hermite(u.start, u.goal, 20, 20))};
+    r.uavs.push_back(entry);
+  }
+  const Verification v = verify_report(s, r);
+  ASSERT_EQ(v.uavs.size(), 2u);
+  EXPECT_FALSE(v.ok());
+  // A's claims are judged (and hold); B's clearance fails at its start, zone Y: exactly
+  // 2.7547 - 2 from it there (an independent rational reference: the start's exact distance).
+  EXPECT_TRUE(v.uavs[0].uav.curvature->certified);
+  EXPECT_TRUE(v.uavs[0].uav.clearance->certified);
+  const ClearanceCertificate& b = *v.uavs[1].uav.clearance;
+  EXPECT_FALSE(b.certified);
+  ASSERT_TRUE(b.witness_t);
+  EXPECT_EQ(*b.witness_t, 0.0);
+  EXPECT_EQ(v.uavs[1].uav.nearest_zone_id, "Y");
+  const double start_clearance = 30 - 27.2453 - 2;
+  EXPECT_LE(b.lower, start_clearance + 1e-12);
+  EXPECT_LT(b.upper, 0.75470246);
+  ASSERT_EQ(v.failures.size(), 1u);
+  EXPECT_EQ(v.failures[0].rfind("B: clearance 0.754702", 0), 0u) << v.failures[0];
+}
