@@ -69,23 +69,31 @@ ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span
                                        double required, double tolerance = 1e-9);
 
 struct SeparationCertificate {
-  bool certified = false;        // proven: |r_a(t_a(s)) - r_b(t_b(s))| >= required on [0, min L]
-  double lower = 0, upper = 0;   // enclosure of the minimum distance over s
+  // proven: |r_a(t_a(v_a tau)) - r_b(t_b(v_b tau))| >= required for tau in [0, min L / v]
+  bool certified = false;
+  double lower = 0, upper = 0;   // enclosure of the minimum distance over tau
   double required = 0;
-  std::optional<double> witness_s;  // arc length (time at unit speed) of the closest approach
+  // On failure, the instant of the closest approach found (the distance there is < required):
+  // witness_time is the time tau, witness_s = v_a tau (rounded), a's arc length then (at unit
+  // speeds the two agree).
+  std::optional<double> witness_time, witness_s;
   long nodes = 0;
 };
 
-// Two UAVs leaving together at the same constant speed: at arc length s they are at
-// r_a(t_a(s)) and r_b(t_b(s)). The enclosure meets `tolerance` unless a node budget runs out
-// (nearly uniform, sharply curved relative motion); it is valid either way.
+// The UAVs' constant speeds (finite, > 0, else std::invalid_argument).
+struct SeparationSpeeds { double a = 1, b = 1; };
+
+// Two UAVs leaving together at constant speeds v_a, v_b: at time tau they are at
+// r_a(t_a(v_a tau)) and r_b(t_b(v_b tau)); the minimum is over tau in
+// [0, min(L_a / v_a, L_b / v_b)] (while both fly). The enclosure meets `tolerance` unless a
+// node budget runs out (nearly uniform, sharply curved relative motion); it is valid either way.
 SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b,
-                                         double required, double tolerance = 1e-9);
+                                         double required, double tolerance = 1e-9, SeparationSpeeds speeds = {});
 // The same for paths that are chains of PH quintics (ph_chain.h), flown in order: s runs along
-// the whole chain. Pieces of s that contain a joint of either path are bounded by boxes only
+// the whole chain. Pieces of time that contain a joint of either path are bounded by boxes only
 // (the stored joints are G1 only to rounding, so the second-order bound does not apply there).
 SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, std::span<const PHQuintic<double>> b,
-                                         double required, double tolerance = 1e-9);
+                                         double required, double tolerance = 1e-9, SeparationSpeeds speeds = {});
 
 // The seed paper's safety test: do the offset curves r +- d N meet the boundary of a zone?
 // Decided exactly on the rational offsets. `crosses` false is the paper's "safe".

@@ -1,7 +1,8 @@
-// Separation certificate: branch and bound over arc-length (time) intervals. An s-interval maps
-// to a t-interval on each path (t(s) is monotone; the ends are verified by interval evaluation
-// of s(t)), whose control hull bounds the positions. Lower bounds: the boxes' distance and a
-// second-order bound from the relative motion; upper bounds: interval positions at one instant.
+// Separation certificate: branch and bound over time intervals. A time interval maps to an
+// arc-length interval on each path (s = v tau, rounded outward) and that to a t-interval
+// (t(s) is monotone; the ends are verified by interval evaluation of s(t)), whose control hull
+// bounds the positions. Lower bounds: the boxes' distance and a second-order bound from the
+// relative motion; upper bounds: interval positions at one instant.
 #include "certificates.h"
 #include "curve_piece.h"
 #include "measures.h"
@@ -172,13 +173,15 @@ struct Node {
 }  // namespace
 
 SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b, double required,
-                                         double tolerance) {
-  return certify_separation(std::span(&a, 1), std::span(&b, 1), required, tolerance);
+                                         double tolerance, SeparationSpeeds speeds) {
+  return certify_separation(std::span(&a, 1), std::span(&b, 1), required, tolerance, speeds);
 }
 
 SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, std::span<const PHQuintic<double>> b,
-                                         double required, double tolerance) {
+                                         double required, double tolerance, SeparationSpeeds speeds) {
   if (a.empty() || b.empty()) throw std::invalid_argument("certify_separation: a path needs at least one segment");
+  for (double v : {speeds.a, speeds.b})
+    if (!(std::isfinite(v) && v > 0)) throw std::invalid_argument("certify_separation: speeds must be finite and > 0");
   SeparationCertificate cert;
   cert.required = required;
   CGAL::Protect_FPU_rounding<true> upward;
@@ -189,45 +192,63 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
   double magnitude = 0;
   for (double v : {ba[0], ba[1], ba[2], ba[3], bb[0], bb[1], bb[2], bb[3]}) magnitude = std::max(magnitude, std::abs(v));
   tolerance = std::max(tolerance, kUlpsOfMagnitude * std::numeric_limits<double>::epsilon() * magnitude);
-  // The common flight time: up to the shorter length (rounded up; t is clamped to [0, 1], so a
+  // The common flight time: until the first arrival (rounded up; t is clamped to [0, 1], so a
   // rounding excess adds only the end point, which is a real position).
-  const double horizon = std::min(pa.length().sup(), pb.length().sup());
-
-  double ub = kInf, ub_s = 0;
-  const auto evaluate = [&](double s) {
-    const double d = box_max_distance(pa.box_over(s, s), pb.box_over(s, s));
-    if (d < ub) { ub = d; ub_s = s; }
+  const Interval va(speeds.a), vb(speeds.b);
+  const double horizon = std::min((pa.length() / va).sup(), (pb.length() / vb).sup());
+  // Each path's arc lengths over the times [tau0, tau1] (outward; exact at unit speed).
+  const auto along = [](const Interval& v, double tau0, double tau1) {
+    return std::pair{(v * Interval(tau0)).inf(), (v * Interval(tau1)).sup()};
   };
-  // Both fly at unit speed, so within one segment of each path D(s) = r_a - r_b has
-  // |D''| <= |kappa_a| + |kappa_b| <= bound and D(s_m + u) lies within bound u^2 / 2 of the
-  // segment D(s_m) + u D'(s_m), |u| <= h / 2: a second-order lower bound, with the boxes'
-  // first-order one as a fallback (and the only one across a joint).
-  double kappa_bound = 0;
+  const auto boxes_over = [&](double tau0, double tau1) {
+    const auto [a0, a1] = along(va, tau0, tau1);
+    const auto [b0, b1] = along(vb, tau0, tau1);
+    return std::pair{pa.box_over(a0, a1), pb.box_over(b0, b1)};
+  };
+
+  double ub = kInf, ub_time = 0;
+  const auto evaluate = [&](double tau) {
+    const auto [box_a, box_b] = boxes_over(tau, tau);
+    const double d = box_max_distance(box_a, box_b);
+    if (d < ub) { ub = d; ub_time = tau; }
+  };
+  // Within one segment of each path D(tau) = r_a(v_a tau) - r_b(v_b tau) has
+  // D' = v_a T_a - v_b T_b and |D''| <= v_a^2 |kappa_a| + v_b^2 |kappa_b| <= bound, so
+  // D(tau_m + u) lies within bound u^2 / 2 of the segment D(tau_m) + u D'(tau_m), |u| <= h / 2:
+  // a second-order lower bound, with the boxes' first-order one as a fallback (and the only one
+  // across a joint).
+  std::array<double, 2> kappa_bounds{0, 0};
   {
     CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
-    for (const auto& path : {a, b}) {
-      double path_bound = 0;
-      for (const auto& c : path) path_bound = std::max(path_bound, certify_curvature(c, 0, 1e-3).upper);
-      kappa_bound += path_bound;
-    }
+    for (int k = 0; k < 2; ++k)
+      for (const auto& c : k == 0 ? a : b) kappa_bounds[k] = std::max(kappa_bounds[k], certify_curvature(c, 0, 1e-3).upper);
   }
-  const auto lower_of = [&](double s0, double s1) {
-    const double boxes = box_distance(pa.box_over(s0, s1), pb.box_over(s0, s1));
-    const auto ka = pa.segment_of(s0, s1), kb = pb.segment_of(s0, s1);
+  const auto acceleration_bound = [&](double kappa_a, double kappa_b) {
+    return (va * va * Interval(kappa_a) + vb * vb * Interval(kappa_b)).sup();
+  };
+  const double global_acceleration = acceleration_bound(kappa_bounds[0], kappa_bounds[1]);
+  const auto lower_of = [&](double tau0, double tau1) {
+    const auto [box_a, box_b] = boxes_over(tau0, tau1);
+    const double boxes = box_distance(box_a, box_b);
+    const auto [sa0, sa1] = along(va, tau0, tau1);
+    const auto [sb0, sb1] = along(vb, tau0, tau1);
+    const auto ka = pa.segment_of(sa0, sa1), kb = pb.segment_of(sb0, sb1);
     if (!ka || !kb) return std::max(0.0, boxes);
     const Segment& sa = pa.segments[*ka];
     const Segment& sb = pb.segments[*kb];
-    const auto [a0, a1] = pa.local(*ka, s0, s1);
-    const auto [b0, b1] = pb.local(*kb, s0, s1);
-    const double sm = 0.5 * (s0 + s1);
-    const auto [am0, am1] = pa.local(*ka, sm, sm);
-    const auto [bm0, bm1] = pb.local(*kb, sm, sm);
-    const Interval half = (Interval(s1) - Interval(s0)) / 2;
+    const auto [a0, a1] = pa.local(*ka, sa0, sa1);
+    const auto [b0, b1] = pb.local(*kb, sb0, sb1);
+    const double tau_m = 0.5 * (tau0 + tau1);
+    const auto [sam0, sam1] = along(va, tau_m, tau_m);
+    const auto [sbm0, sbm1] = along(vb, tau_m, tau_m);
+    const auto [am0, am1] = pa.local(*ka, sam0, sam1);
+    const auto [bm0, bm1] = pb.local(*kb, sbm0, sbm1);
+    const Interval half = (Interval(tau1) - Interval(tau0)) / 2;
     const auto [xa, ta] = sa.state_over(am0, am1);
     const auto [xb, tb] = sb.state_over(bm0, bm1);
-    const Complex<Interval> d = xa - xb, dd = ta - tb;
-    const double local = sa.curvature_bound_over(a0, a1) + sb.curvature_bound_over(b0, b1);
-    const Interval slack = half * half / 2 * Interval(std::isfinite(local) ? std::min(local, kappa_bound) : kappa_bound);
+    const Complex<Interval> d = xa - xb, dd = va * ta - vb * tb;
+    const double local = acceleration_bound(sa.curvature_bound_over(a0, a1), sb.curvature_bound_over(b0, b1));
+    const Interval slack = half * half / 2 * Interval(std::isfinite(local) ? std::min(local, global_acceleration) : global_acceleration);
     const double taylor = (Interval(origin_segment_lower(d - half * dd, d + half * dd)) - slack).inf();
     return std::max({0.0, boxes, taylor});
   };
@@ -273,8 +294,11 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
       settled.push_back({std::max(n.lower, lower_of(s0, s1)), s0, s1});
   }
   cert.upper = ub;
-  if (ub < required) cert.witness_s = ub_s;
-  else {
+  if (ub < required) {
+    cert.witness_time = ub_time;
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+    cert.witness_s = speeds.a * ub_time;
+  } else {
     cert.certified = true;
     cert.lower = std::max(cert.lower, required);
   }

@@ -241,7 +241,8 @@ PYBIND11_MODULE(_phplan, m) {
       .def_readonly("exact_fallback", &ClearanceCertificate::exact_fallback);
   bind_certificate<SeparationCertificate>(m, "SeparationCertificate")
       .def_readonly("required", &SeparationCertificate::required)
-      .def_readonly("witness_s", &SeparationCertificate::witness_s, "arc length of the proven violation");
+      .def_readonly("witness_time", &SeparationCertificate::witness_time, "time of the proven violation")
+      .def_readonly("witness_s", &SeparationCertificate::witness_s, "a's arc length at the proven violation");
 
   const auto released = py::call_guard<py::gil_scoped_release>();
   m.def("certify_curvature", &certify_curvature, py::arg("curve"), py::arg("kappa_max"), py::arg("tolerance") = 1e-9,
@@ -250,8 +251,9 @@ PYBIND11_MODULE(_phplan, m) {
     return certify_clearance(curve, zones.zones, required, tolerance);
   }, py::arg("curve"), py::arg("zones"), py::arg("required"), py::arg("tolerance") = 1e-9, released,
         "Proves min signed distance to the zones >= required or refutes it; encloses the minimum.");
-  m.def("certify_separation",
-        py::overload_cast<const Curve&, const Curve&, double, double>(&certify_separation), py::arg("a"), py::arg("b"), py::arg("required"),
-        py::arg("tolerance") = 1e-9, released,
-        "Two UAVs leaving together at one speed: proves their distance stays >= required or refutes it.");
+  m.def("certify_separation", [](const Curve& a, const Curve& b, double required, double tolerance, double speed_a, double speed_b) {
+    return certify_separation(a, b, required, tolerance, SeparationSpeeds{speed_a, speed_b});
+  }, py::arg("a"), py::arg("b"), py::arg("required"), py::arg("tolerance") = 1e-9, py::arg("speed_a") = 1.0,
+        py::arg("speed_b") = 1.0, released,
+        "Two UAVs leaving together at constant speeds: proves their distance stays >= required while both fly, or refutes it.");
 }

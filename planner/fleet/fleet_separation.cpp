@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <stdexcept>
 
 namespace phplan {
 
@@ -39,16 +40,21 @@ std::array<double, 4> path_box(std::span<const PHQuintic<double>> path) {
   return box;
 }
 
-FleetSeparation check_separation(const std::vector<std::span<const PHQuintic<double>>>& paths, double required) {
+FleetSeparation check_separation(const std::vector<std::span<const PHQuintic<double>>>& paths, double required,
+                                 std::span<const double> speeds) {
+  if (!speeds.empty() && speeds.size() != paths.size())
+    throw std::invalid_argument("check_separation: one speed per path");
   FleetSeparation out;
   if (paths.size() < 2) return out;
+  const auto speed = [&](int i) { return speeds.empty() ? 1.0 : speeds[i]; };
   std::vector<std::array<double, 4>> boxes;
   for (const auto& p : paths) boxes.push_back(path_box(p));
 
   std::map<std::pair<int, int>, SeparationCertificate> certified;
   const auto check = [&](const std::pair<int, int>& pr) {
     if (certified.count(pr)) return;
-    certified.emplace(pr, certify_separation(paths[pr.first], paths[pr.second], required));
+    certified.emplace(pr, certify_separation(paths[pr.first], paths[pr.second], required, 1e-9,
+                                                 SeparationSpeeds{speed(pr.first), speed(pr.second)}));
     ++out.exact_pairs;
   };
   for (const auto& pr : close_pairs(boxes, required)) check(pr);

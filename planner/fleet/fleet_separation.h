@@ -1,5 +1,5 @@
-// Certified separation across a fleet flying at the same constant speed: every pair must keep
-// `required` apart at every instant (equal arc length). A broad phase over the paths' boxes
+// Certified separation across a fleet flying at constant speeds: every pair must keep
+// `required` apart at every instant while both fly. A broad phase over the paths' boxes
 // (sort and sweep) leaves only the pairs whose boxes come that close to the exact certificate,
 // so the cost grows with the pairs that are near, not with all N(N-1)/2.
 #pragma once
@@ -26,8 +26,11 @@ struct FleetSeparation {
   long exact_pairs = 0;  // pairs that needed the certificate (the rest: boxes far enough apart)
 };
 
-// Each path is one PH quintic or a chain of them flown in order.
-FleetSeparation check_separation(const std::vector<std::span<const PHQuintic<double>>>& paths, double required);
+// Each path is one PH quintic or a chain of them flown in order; all leave together, path i at
+// the constant speed speeds[i] (all 1 when `speeds` is empty), and a pair is compared while
+// both fly.
+FleetSeparation check_separation(const std::vector<std::span<const PHQuintic<double>>>& paths, double required,
+                                 std::span<const double> speeds = {});
 
 // A box {xmin, ymin, xmax, ymax} that certainly contains every segment of the path.
 std::array<double, 4> path_box(std::span<const PHQuintic<double>> path);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -258,4 +259,34 @@ TEST(SeparationCertificate, ParallelPathsAtKnownDistance) {
   EXPECT_GE(s.upper, 1.25);
   EXPECT_LE(s.upper - s.lower, 1e-9);
   EXPECT_FALSE(certify_separation(kDiagonal, shifted, 1.3).certified);
+}
+
+TEST(SeparationCertificate, UnequalSpeedsOnStraightPaths) {
+  // a flies +x from the origin, b -x from (30, 1); both are 16 long (w constant: r' = w^2).
+  const PHQuintic<double> a({0, 0}, {4, 0}, {4, 0}, {4, 0});
+  const PHQuintic<double> b({30, 1}, {0, 4}, {0, 4}, {0, 4});
+  // At unit speeds they pass at tau = 15 (x = 15), 1 apart.
+  const SeparationCertificate same = certify_separation(a, b, 0.5);
+  EXPECT_TRUE(same.certified);
+  EXPECT_LE(same.lower, 1.0);
+  EXPECT_GE(same.upper, 1.0);
+  EXPECT_LE(same.upper - same.lower, 1e-9);
+  // At speeds (2, 1) a arrives at tau = 8, at (16, 0), while b is at (22, 1): sqrt(37) apart,
+  // and a's arrival ends the comparison.
+  const SeparationCertificate fast = certify_separation(a, b, 6.0, 1e-9, {2, 1});
+  EXPECT_TRUE(fast.certified);
+  EXPECT_LE(fast.lower, std::sqrt(37.0));
+  EXPECT_GE(fast.upper, std::sqrt(37.0));
+  EXPECT_LE(fast.upper - fast.lower, 1e-9);
+  const SeparationCertificate refuted = certify_separation(a, b, 6.1, 1e-9, {2, 1});
+  EXPECT_FALSE(refuted.certified);
+  ASSERT_TRUE(refuted.witness_time && refuted.witness_s);
+  EXPECT_NEAR(*refuted.witness_time, 8.0, 1e-6);
+  EXPECT_EQ(*refuted.witness_s, 2 * *refuted.witness_time);
+  // Speeds (1, 2): b arrives first, at tau = 8 at (14, 1), a at (8, 0); they have not met.
+  const SeparationCertificate slow = certify_separation(a, b, 6.0, 1e-9, {1, 2});
+  EXPECT_LE(slow.lower, std::sqrt(37.0));
+  EXPECT_GE(slow.upper, std::sqrt(37.0));
+  EXPECT_THROW(certify_separation(a, b, 1.0, 1e-9, {0, 1}), std::invalid_argument);
+  EXPECT_THROW(certify_separation(a, b, 1.0, 1e-9, {1, std::numeric_limits<double>::infinity()}), std::invalid_argument);
 }

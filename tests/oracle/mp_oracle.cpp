@@ -558,27 +558,27 @@ Mp offset_boundary_distance_at(const OracleCurve& c, const Zone& z, double d, in
 }
 
 // ---- separation --------------------------------------------------------------------------
-Mp separation_at(const OracleCurve& a, const OracleCurve& b, const Mp& s) {
-  const double sd = s.to_double();
-  const Mp ta = a.parameter_at_arc_length(s, a.parameter_at_arc_length_d(sd));
-  const Mp tb = b.parameter_at_arc_length(s, b.parameter_at_arc_length_d(sd));
+Mp separation_at(const OracleCurve& a, const OracleCurve& b, const Mp& tau, double va, double vb) {
+  const Mp sa = min(Mp(va) * tau, a.arc_length()), sb = min(Mp(vb) * tau, b.arc_length());
+  const Mp ta = a.parameter_at_arc_length(sa, a.parameter_at_arc_length_d(sa.to_double()));
+  const Mp tb = b.parameter_at_arc_length(sb, b.parameter_at_arc_length_d(sb.to_double()));
   return cabs(a.point(ta) - b.point(tb));
 }
-Extremum min_separation(const OracleCurve& a, const OracleCurve& b) {
-  const Mp lmin = min(a.arc_length(), b.arc_length());
-  const double ld = lmin.to_double();
+Extremum min_separation(const OracleCurve& a, const OracleCurve& b, double va, double vb) {
+  const Mp horizon = min(a.arc_length() / Mp(va), b.arc_length() / Mp(vb));
+  const double hd = horizon.to_double();
   std::vector<double> grid;
   const int n = 4096;
-  for (int i = 0; i <= n; ++i) grid.push_back(ld * i / n);
+  for (int i = 0; i <= n; ++i) grid.push_back(hd * i / n);
   double ha = -1, hb = -1;
   return minimize_on_grid(
       grid,
-      [&](double s) {
-        ha = a.parameter_at_arc_length_d(s, ha);
-        hb = b.parameter_at_arc_length_d(s, hb);
+      [&](double tau) {
+        ha = a.parameter_at_arc_length_d(std::min(va * tau, a.length_d()), ha);
+        hb = b.parameter_at_arc_length_d(std::min(vb * tau, b.length_d()), hb);
         return std::abs(a.point_d(ha) - b.point_d(hb));
       },
-      [&](const Mp& s) { return separation_at(a, b, min(max(s, Mp(0)), lmin)); });
+      [&](const Mp& tau) { return separation_at(a, b, min(max(tau, Mp(0)), horizon), va, vb); });
 }
 
 Mp chain_length(const std::vector<OracleCurve>& chain) {

@@ -227,8 +227,11 @@ Extremum offset_boundary_distance(const OracleCurve& c, const Zone& z, double d,
 Mp offset_boundary_distance_at(const OracleCurve& c, const Zone& z, double d, int side, const Mp& t);
 
 // ---- separation --------------------------------------------------------------------------
-Mp separation_at(const OracleCurve& a, const OracleCurve& b, const Mp& s);
-Extremum min_separation(const OracleCurve& a, const OracleCurve& b);
+// Two UAVs leaving together at constant speeds v_a, v_b: at time tau they are at arc lengths
+// v_a tau and v_b tau; the minimum is over tau in [0, min(L_a / v_a, L_b / v_b)] (`where` is
+// the time). At unit speeds tau is the common arc length s.
+Mp separation_at(const OracleCurve& a, const OracleCurve& b, const Mp& tau, double va = 1, double vb = 1);
+Extremum min_separation(const OracleCurve& a, const OracleCurve& b, double va = 1, double vb = 1);
 // Paths flown as chains of curves, one after the other: at time s a chain is on the curve k
 // with S_k <= s < S_k+1 (S_k the exact sum of the lengths before it), at local arc length
 // s - S_k.

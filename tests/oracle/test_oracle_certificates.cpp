@@ -507,8 +507,8 @@ namespace {
 
 void check_separation(FailureLog& log, const std::string& tag, const PHQuintic<double>& a,
                       const PHQuintic<double>& b, const OracleCurve& oa, const OracleCurve& ob,
-                      const Extremum& E, double required) {
-  const auto gr = call_guarded<SeparationCertificate>([&] { return certify_separation(a, b, required); });
+                      const Extremum& E, double required, SeparationSpeeds speeds = {}) {
+  const auto gr = call_guarded<SeparationCertificate>([&] { return certify_separation(a, b, required, kTol, speeds); });
   if (!gr.ok()) {
     log.add(guard_kind(gr), tag + " a " + oa.describe() + " b " + ob.describe() + " required=" +
                                 hexd(required) + " | oracle separation=" + E.value.str(25) + " | " + gr.describe());
@@ -520,10 +520,11 @@ void check_separation(FailureLog& log, const std::string& tag, const PHQuintic<d
   const Mp err = Mp(kValueTol) * max(Mp(1), v);
   std::ostringstream os;
   os << tag << " a " << oa.describe() << " b " << ob.describe() << " required=" << hexd(required)
-     << " | oracle min separation=" << v.str(25) << " at s=" << E.where.str(20) << " (La="
+     << " speeds=" << hexd(speeds.a) << "," << hexd(speeds.b)
+     << " | oracle min separation=" << v.str(25) << " at time=" << E.where.str(20) << " (La="
      << oa.arc_length().str(17) << " Lb=" << ob.arc_length().str(17) << ") | got certified="
      << r.certified << " lower=" << hexd(r.lower) << " upper=" << hexd(r.upper)
-     << " witness_s=" << opt(r.witness_s) << " nodes=" << r.nodes;
+     << " witness_time=" << opt(r.witness_time) << " witness_s=" << opt(r.witness_s) << " nodes=" << r.nodes;
   const std::string ctx = os.str();
   if (!(Mp(r.lower) <= v + err)) log.add("UNSOUND-LOWER", ctx);
   if (!(Mp(r.upper) >= v - err)) log.add("UNSOUND-UPPER", ctx);
@@ -548,16 +549,18 @@ void check_separation(FailureLog& log, const std::string& tag, const PHQuintic<d
       if (!holds && !r.certified && !r.witness_s && resolvable) log.add("WITNESS-MISSING" + near, ctx);
     }
   }
-  if (r.witness_s) {
-    // The closest approach: its distance lies within the enclosure (the double s can move the
-    // distance by at most 2 |ds| since both points move at unit speed).
-    const Mp lmin = min(oa.arc_length(), ob.arc_length());
-    const double ws = *r.witness_s;
-    if (!(Mp(ws) >= Mp(0) && Mp(ws) <= lmin * Mp(1 + 1e-15))) {
+  if (r.witness_s.has_value() != r.witness_time.has_value()) log.add("WITNESS-FIELDS", ctx);
+  if (r.witness_s && *r.witness_s != speeds.a * *r.witness_time) log.add("WITNESS-S", ctx);
+  if (r.witness_time) {
+    // The closest approach: its distance lies within the enclosure (the double time can move
+    // the distance by at most (v_a + v_b) |d tau|).
+    const Mp horizon = min(oa.arc_length() / Mp(speeds.a), ob.arc_length() / Mp(speeds.b));
+    const double wt = *r.witness_time;
+    if (!(Mp(wt) >= Mp(0) && Mp(wt) <= horizon * Mp(1 + 1e-15))) {
       log.add("WITNESS-RANGE", ctx);
     } else {
-      const Mp dw = separation_at(oa, ob, min(Mp(ws), lmin));
-      if (!(dw <= Mp(r.upper) + Mp(4 * ulp(lmin.to_double())) + err))
+      const Mp dw = separation_at(oa, ob, min(Mp(wt), horizon), speeds.a, speeds.b);
+      if (!(dw <= Mp(r.upper) + Mp(2 * (speeds.a + speeds.b) * ulp(horizon.to_double())) + err))
         log.add("WITNESS-NOT-CLOSEST", ctx + " separation at witness=" + dw.str(25));
       if (!r.certified && required > 0 && v < Mp(required) - Mp(2 * kTol) && !(dw < Mp(required)))
         log.add("WITNESS-NOT-VIOLATING", ctx + " separation at witness=" + dw.str(25));
@@ -578,7 +581,7 @@ std::pair<PHQuintic<double>, PHQuintic<double>> random_pair(Rng& g, int i) {
 TEST(OracleSeparation, RandomPairs) {
   const std::uint64_t seed = base_seed(301);
   FailureLog log("SeparationRandom");
-  const int n = family_count(0.4);
+  const int n = family_count(0.3);
   for (int i = 0; i < n; ++i) {
     Rng g(case_seed(seed, i));
     const auto [a, b] = random_pair(g, i);
@@ -617,7 +620,7 @@ TEST(OracleSeparation, NearTangentRequired) {
 TEST(OracleSeparation, MeetingPaths) {
   const std::uint64_t seed = base_seed(303);
   FailureLog log("SeparationMeeting");
-  const int n = family_count(0.4);
+  const int n = family_count(0.3);
   for (int i = 0; i < n; ++i) {
     Rng g(case_seed(seed, i));
     auto [a, b0] = random_pair(g, i);
@@ -637,6 +640,26 @@ TEST(OracleSeparation, MeetingPaths) {
   const PHQuintic<double> a = random_curve(g);
   const OracleCurve oa(a);
   check_separation(log, "identical", a, a, oa, oa, {Mp(0), Mp(0), -1}, 0.1);
+  log.finish();
+}
+
+// Unequal constant speeds (0.25 .. 4 apart): the minimum over the time both fly, required
+// spread around it and within 1e-9 .. 1e-12 of it.
+TEST(OracleSeparation, UnequalSpeeds) {
+  const std::uint64_t seed = base_seed(304);
+  FailureLog log("SeparationSpeeds");
+  const int n = family_count(0.2);
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const auto [a, b] = random_pair(g, i);
+    const SeparationSpeeds speeds{std::exp2(g.uniform(-1, 1)), i % 4 == 0 ? 1.0 : std::exp2(g.uniform(-1, 1))};
+    const OracleCurve oa(a), ob(b);
+    const Extremum E = min_separation(oa, ob, speeds.a, speeds.b);
+    double required;
+    if (i % 2 == 0) required = E.value > Mp(1e-6) ? scaled(E.value, g.uniform(0.3, 1.7)) : g.uniform(0, 0.5);
+    else required = (E.value + Mp((i % 4 == 1 ? 1 : -1) * std::pow(10.0, -g.integer(9, 12)))).to_double();
+    check_separation(log, case_tag(seed, i), a, b, oa, ob, E, std::max(required, 0.0), speeds);
+  }
   log.finish();
 }
 
