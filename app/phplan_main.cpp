@@ -82,6 +82,7 @@ struct PlanCommand {
   std::string mode = "optimal";
   std::string output = "out";
   double speed = 1, dt = 0.1;
+  bool speed_given = false;  // --speed on the command line
   bool no_figures = false, quiet = false, timing = false;
 };
 
@@ -96,7 +97,7 @@ std::pair<std::string, Scenario> scenario_of(const PlanCommand& cmd) {
 }
 
 int run_plan(const PlanCommand& cmd) {
-  const auto [text, scenario] = scenario_of(cmd);
+  auto [text, scenario] = scenario_of(cmd);
   for (const std::string& w : scenario.warnings) std::cerr << "phplan: warning: " << w << "\n";
   PlanOptions options;
   options.mode = parse_plan_mode(cmd.mode, "--mode");
@@ -104,6 +105,8 @@ int run_plan(const PlanCommand& cmd) {
   // Checked before planning too, so that a bad option costs no planning time.
   if (!(std::isfinite(cmd.speed) && cmd.speed > 0)) throw InputError("--speed", "expected a finite number > 0");
   if (!(std::isfinite(cmd.dt) && cmd.dt > 0)) throw InputError("--dt", "expected a finite number > 0");
+  if (!apply_speed_option(scenario, cmd.speed) && cmd.speed_given)
+    std::cerr << "phplan: warning: --speed ignored: the scenario gives speeds (it plans and steps by them)\n";
   const auto begin = std::chrono::steady_clock::now();
   const PlanReport report = plan_scenario(scenario, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -115,6 +118,7 @@ int run_plan(const PlanCommand& cmd) {
   if (!cmd.quiet) {
     std::cerr << "phplan: " << report.status;
     if (report.common_length) std::cerr << ", common length " << fixed(*report.common_length, 10);
+    if (report.arrival_time) std::cerr << ", arrival time " << fixed(*report.arrival_time, 10);
     if (report.reason) std::cerr << ": " << *report.reason;
     std::cerr << "\nphplan: wrote into " << cmd.output << "/:";
     std::size_t trajectories = 0;
@@ -149,7 +153,11 @@ int run_verify(const std::string& scenario_path, const std::string& report_path,
       std::printf("separation %s/%s: min %s (required %s) %s\n", v.pairs[i].first.c_str(), v.pairs[i].second.c_str(),
                   fixed(v.separations[i].lower).c_str(), fixed(v.separations[i].required).c_str(),
                   v.separations[i].certified ? "ok" : "FAIL");
-    std::printf("equal lengths: %s (spread %s)\n", v.equal_lengths ? "ok" : "FAIL", fixed(v.length_spread).c_str());
+    if (v.arrival_time)
+      std::printf("arrival schedule: %s (arrival time %s; length = speed x (T + offset))\n", v.schedule_ok ? "ok" : "FAIL",
+                  fixed(*v.arrival_time, 10).c_str());
+    else
+      std::printf("equal lengths: %s (spread %s)\n", v.equal_lengths ? "ok" : "FAIL", fixed(v.length_spread).c_str());
     for (const std::string& f : v.failures) std::printf("FAILED: %s\n", f.c_str());
     std::printf("%s\n", v.ok() ? "all claims hold" : "some claims do not hold");
   }
@@ -238,7 +246,8 @@ int main(int argc, char** argv) {
   plan->add_option("--mode", plan_cmd.mode, "paper (the seed paper's stages) or optimal (least common length)")
       ->check(CLI::IsMember({"paper", "optimal"}));
   plan->add_option("--output", plan_cmd.output, "output directory (created when missing)");
-  plan->add_option("--speed", plan_cmd.speed, "constant speed of every UAV, units per second");
+  plan->add_option("--speed", plan_cmd.speed, "constant speed of every UAV, units per second (a scenario without speeds)")
+      ->each([&plan_cmd](const std::string&) { plan_cmd.speed_given = true; });
   plan->add_option("--dt", plan_cmd.dt, "trajectory time step, seconds");
   plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures (plan.png, profiles.png)");
   plan->add_flag("--quiet", plan_cmd.quiet, "no progress on stderr");

@@ -1,5 +1,6 @@
 #include "plan.h"
 
+#include "arrival_schedule.h"
 #include "ph_chain.h"
 #include "plan_stages.h"
 
@@ -36,20 +37,44 @@ void finalize_status(PlanReport& report) {
   }
   if (report.status != "solved") {
     report.common_length.reset();
+    report.arrival_time.reset();
     return;
   }
+  if (!report.common_length) return;  // an arrival schedule of unequal lengths
   const Rational common(*report.common_length);
   for (UavReport& u : report.uavs)
     u.common_length_deviation = round_to_nearest(Rational((chain_length(u.segments) - common) / common));
 }
+
+namespace {
+
+// The arrival schedule's fields (report.md), only for a scenario that has one. A schedule of one
+// speed and no offsets was planned at unit speed (ArrivalSchedule::of): its T is the common
+// length over that speed.
+void attach_arrival_schedule(PlanReport& report, const Scenario& scenario) {
+  if (!scenario.has_arrival_schedule()) {
+    report.arrival_time.reset();
+    return;
+  }
+  if (report.arrival_time && report.common_length && ArrivalSchedule::of(scenario).unit_equivalent())
+    report.arrival_time = *report.common_length / scenario.uavs.front().speed;
+  for (std::size_t i = 0; i < report.uavs.size(); ++i) {
+    report.uavs[i].speed = scenario.uavs[i].speed;
+    if (report.arrival_time) report.uavs[i].arrival_time = *report.arrival_time + scenario.uavs[i].arrival_offset;
+  }
+}
+
+}  // namespace
 
 PlanReport plan_scenario(const Scenario& scenario, const PlanOptions& options) {
   const ZoneIndex zones(scenario.zones);
   std::vector<UavProblem> problems;
   for (std::size_t i = 0; i < scenario.uavs.size(); ++i)
     problems.emplace_back(scenario.uavs[i], zones, "uavs[" + std::to_string(i) + "]");
-  return options.mode == PlanMode::paper ? plan_paper(scenario, problems, options)
-                                         : plan_optimal(scenario, problems, options);
+  PlanReport report = options.mode == PlanMode::paper ? plan_paper(scenario, problems, options)
+                                                      : plan_optimal(scenario, problems, options);
+  attach_arrival_schedule(report, scenario);
+  return report;
 }
 
 }  // namespace phplan

@@ -41,6 +41,7 @@ SweepRow row_of(const std::string& stem, const PlanReport& report, std::optional
   if (report.status == "solved") {
     row.status = SweepStatus::solved;
     row.common_length = report.common_length;
+    row.arrival_time = report.arrival_time;
     for (const UavReport& u : report.uavs)
       if (u.dubins_length) {
         // As the report states it: the exact length rounded, over the Dubins length.
@@ -91,7 +92,8 @@ SweepRow plan_one(const fs::path& file, const fs::path& dir, const SweepOptions&
   try {
     const std::string text = read_text_file(file.string());
     if (auto done = done_row(dir, stem, text, to_string(options.mode))) return *done;
-    const Scenario scenario = load_json_text(text, file.string(), [](const nlohmann::json& doc) { return parse_scenario(doc); });
+    Scenario scenario = load_json_text(text, file.string(), [](const nlohmann::json& doc) { return parse_scenario(doc); });
+    apply_speed_option(scenario, options.speed);  // ignored (as `phplan plan`'s) where the scenario gives speeds
     PlanOptions plan_options;
     plan_options.mode = options.mode;
     const auto begin = std::chrono::steady_clock::now();
@@ -232,12 +234,12 @@ SweepSummary merge_sweep(const std::string& output_dir, const std::string& scena
 }
 
 std::string summary_csv(const std::vector<SweepRow>& rows) {
-  std::string out = "scenario,status,common_length,max_length_over_dubins,seconds,certificate_nodes,message\n";
+  std::string out = "scenario,status,common_length,arrival_time,max_length_over_dubins,seconds,certificate_nodes,message\n";
   for (const SweepRow& r : rows) {
     char seconds[32] = "";
     if (r.seconds) std::snprintf(seconds, sizeof seconds, "%.3f", *r.seconds);
     out += csv_field(r.scenario) + ',' + to_string(r.status) + ',' + optional_number(r.common_length) + ',' +
-           optional_number(r.max_length_over_dubins) + ',' + seconds + ',' + std::to_string(r.certificate_nodes) +
+           optional_number(r.arrival_time) + ',' + optional_number(r.max_length_over_dubins) + ',' + seconds + ',' + std::to_string(r.certificate_nodes) +
            ',' + csv_field(r.message) + '\n';
   }
   return out;

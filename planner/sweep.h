@@ -30,7 +30,8 @@ const char* to_string(SweepStatus status);  // "solved", "infeasible", "bad_inpu
 struct SweepRow {
   std::string scenario;  // the scenario file's stem, which names its output directory
   SweepStatus status = SweepStatus::error;
-  std::optional<double> common_length;           // solved plans
+  std::optional<double> common_length;           // solved plans of equal lengths
+  std::optional<double> arrival_time;            // solved plans under an arrival schedule: T
   std::optional<double> max_length_over_dubins;  // solved plans: the largest L / L_Dubins of a UAV
   std::optional<double> seconds;                 // planning wall time, when timing.json has it
   long certificate_nodes = 0;  // nodes of the report's certificates: every UAV's curvature and
@@ -77,8 +78,8 @@ SweepSummary run_sweep(const std::string& scenario_dir, const std::string& outpu
 // output_dir holding a report.json.
 SweepSummary merge_sweep(const std::string& output_dir, const std::string& scenario_dir = {});
 
-// summary.csv: header `scenario,status,common_length,max_length_over_dubins,seconds,
-// certificate_nodes,message`, one line per row; numbers in shortest round-trip form, seconds to
+// summary.csv: header `scenario,status,common_length,arrival_time,max_length_over_dubins,
+// seconds,certificate_nodes,message`, one line per row; numbers in shortest round-trip form, seconds to
 // the millisecond, absent values empty, text quoted as RFC 4180 asks.
 std::string summary_csv(const std::vector<SweepRow>& rows);
 // Writes output_dir/summary.csv atomically. Throws OutputError.

@@ -1,13 +1,14 @@
 // `phplan verify`: re-derive every claim of a plan report from the exact curves it names
 // (start + preimage only, per segment for a multi-segment path; the report's own numbers are
-// never trusted) against a scenario: poses, G2 joints, curvature, clearance, equal lengths,
-// separation along whole paths.
+// never trusted) against a scenario: poses, G2 joints, curvature, clearance, equal lengths (or
+// an arrival schedule's lengths), separation along whole paths at equal time.
 #pragma once
 
 #include "ph_chain.h"
 #include "report.h"
 #include "scenario.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,12 +20,19 @@ struct VerifiedUav {
   double start_error = 0;     // |r(0) - start|, exact
   double start_heading_error = 0, goal_heading_error = 0;  // radians
   bool pose_ok = false;       // start, goal and headings met within kPoseTolerance
+  // Under an arrival schedule: |L - v (T + o)| / (v (T + o)), L the exact length rounded.
+  std::optional<double> schedule_deviation;
 };
 
 struct Verification {
   std::vector<VerifiedUav> uavs;
   bool equal_lengths = true;  // all lengths within kLengthTolerance (relative) of each other
   double length_spread = 0;   // max L - min L
+  // An arrival schedule (the scenario's speeds or offsets, or the report's arrival_time or
+  // speeds): the fleet's T (the report's, else the first UAV's L / v - o), and whether every
+  // length is v (T + o) to kScheduleTolerance. Then equal_lengths is not a claim.
+  std::optional<double> arrival_time;
+  bool schedule_ok = true;
   std::vector<std::pair<std::string, std::string>> pairs;
   std::vector<SeparationCertificate> separations;
   std::vector<std::string> failures;  // one line per claim that does not hold
@@ -34,12 +42,15 @@ struct Verification {
 // Binary64 curves meet their end data only up to rounding; these are the accepted residuals.
 inline constexpr double kPoseTolerance = 1e-9;    // relative to max(1, |coordinates|); radians
 inline constexpr double kLengthTolerance = 1e-9;  // relative to the longest path
+inline constexpr double kScheduleTolerance = 1e-12;  // length against speed x arrival time, relative
 
 // Throws InputError when a scenario UAV has no path in the report.
 Verification verify_report(const Scenario& scenario, const PlanReport& report);
 
 // What `phplan verify --json` prints (docs/formats.md): {scenario, ok, uavs, equal_lengths,
-// length_spread, separation, failures}.
+// length_spread, separation, failures}; under an arrival schedule arrival_time and schedule_ok
+// in place of equal_lengths and length_spread, and per UAV speed, arrival_time and
+// schedule_deviation.
 nlohmann::ordered_json to_ordered_json(const Verification& verification, const std::string& scenario_name);
 
 }  // namespace phplan

@@ -25,13 +25,17 @@ constexpr int kLengthenings = 6;
 constexpr double kLengthening = 1.03;
 constexpr int kRefinements = 4;
 
-// Positions at equal arc-length steps: only to choose among alternatives (the choice is then
-// certified).
-std::vector<Complex<double>> sampled_positions(std::span<const PHQuintic<double>> path) {
+// Positions at equal time steps over the fleet's flight (the last arrival split in
+// kSeparationSamples), while this UAV flies: only to choose among alternatives (the choice is
+// then certified). `stretch` is the last arrival over this UAV's, so step k is at arc length
+// L k / kSeparationSamples * stretch (exactly L k / kSeparationSamples when all arrive together).
+std::vector<Complex<double>> sampled_positions(std::span<const PHQuintic<double>> path, double stretch) {
   const ChainArcLength along(path);
   std::vector<Complex<double>> out;
   for (int k = 0; k <= kSeparationSamples; ++k) {
-    const auto at = along.locate(std::min(along.length(), along.length() * k / kSeparationSamples));
+    const double s = along.length() * k / kSeparationSamples * stretch;
+    if (s > along.length() && k > 0) break;  // arrived
+    const auto at = along.locate(std::min(along.length(), s));
     out.push_back(path[at.segment].point(at.t));
   }
   return out;
@@ -53,7 +57,8 @@ struct SeparatedChoice {
 // For each UAV, the alternative that keeps farthest (sampled) from its neighbours' choices,
 // a few sweeps over the fleet; neighbours are the UAVs whose alternatives' boxes come within
 // `required`.
-SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alternatives, double required) {
+SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alternatives, double required,
+                                 const std::vector<double>& stretch) {
   const std::size_t n = alternatives.size();
   std::vector<std::array<double, 4>> boxes(n);
   std::vector<std::vector<std::vector<Complex<double>>>> samples(n);
@@ -73,7 +78,7 @@ SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alte
   std::vector<std::size_t> chosen(n, 0);
   for (std::size_t i = 0; i < n; ++i)
     if (!neighbours[i].empty())
-      for (const Candidate& c : alternatives[i]) samples[i].push_back(sampled_positions(c.segments()));
+      for (const Candidate& c : alternatives[i]) samples[i].push_back(sampled_positions(c.segments(), stretch[i]));
   for (int sweep = 0; sweep < 3; ++sweep)
     for (std::size_t i = 0; i < n; ++i) {
       if (neighbours[i].empty()) continue;
@@ -152,17 +157,20 @@ std::vector<Candidate> solve_to(const UavProblem& problem, const LengthAnchors& 
 }
 
 CommonLength find_common_length(const std::vector<UavProblem>& problems, const std::vector<LengthAnchors>& anchors,
-                                double least, double separation, const PlanOptions& options, const char* mode) {
+                                const ArrivalSchedule& schedule, double least, double separation,
+                                const PlanOptions& options, const char* mode) {
   const std::size_t n = problems.size();
-  // One common length tried: every UAV solved to it, then separation chosen and certified.
-  const auto attempt = [&](double length) {
+  const std::string searched = schedule.unit_equivalent() ? ": length " : ": arrival time ";
+  // One arrival time tried: every UAV solved to its length, then separation chosen and certified.
+  const auto attempt = [&](double time) {
     CommonLength a;
-    a.length = length;
+    a.arrival_time = time;
+    a.lengths = schedule.lengths(time);
     a.alternatives.resize(n);
     a.chosen.assign(n, 0);
     std::string ids;
     for (std::size_t i = 0; i < n; ++i) {
-      a.alternatives[i] = solve_to(problems[i], anchors[i], length, separation > 0 ? kAlternatives : 1,
+      a.alternatives[i] = solve_to(problems[i], anchors[i], a.lengths[i], separation > 0 ? kAlternatives : 1,
                                    options.mode == PlanMode::optimal && options.chains);
       if (a.alternatives[i].empty()) {
         a.short_of.push_back(i);
@@ -170,39 +178,44 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
       }
     }
     if (!a.short_of.empty())
-      progress(options, std::string(mode) + ": length " + std::to_string(length) + ": no feasible path of this length for " + ids);
+      progress(options, std::string(mode) + searched + std::to_string(time) + ": no feasible path of this length for " + ids);
     if (!a.short_of.empty() || !(separation > 0)) return a;
-    const SeparatedChoice choice = choose_separated(a.alternatives, separation);
+    std::vector<double> stretch;  // x / x is exactly 1: arriving last, a UAV samples its own length
+    for (std::size_t i = 0; i < n; ++i) stretch.push_back((time + schedule.latest_offset()) / schedule.arrival(i, time));
+    const SeparatedChoice choice = choose_separated(a.alternatives, separation, stretch);
     a.chosen = choice.chosen;
     if (choice.sampled_conflict) {
       a.separation.failing = {*choice.sampled_conflict};
     } else {
       std::vector<std::span<const PHQuintic<double>>> paths;
       for (std::size_t i = 0; i < n; ++i) paths.push_back(a.path(i).segments());
-      a.separation = check_separation(paths, separation);
+      a.separation = check_separation(paths, separation, schedule.speeds);
     }
     if (!a.separation.failing.empty()) {
       const auto [p, q] = a.separation.failing.front();
-      progress(options, std::string(mode) + ": length " + std::to_string(length) + ": separation " +
+      progress(options, std::string(mode) + searched + std::to_string(time) + ": separation " +
                             problems[p].spec().id + "/" + problems[q].spec().id + " not certified");
     }
     return a;
   };
 
+  // Lengthening steps the last arrival, T + max offset (> 0 whatever the offsets; T itself
+  // when there are none).
+  const double latest = schedule.latest_offset();
   CommonLength best = attempt(least);
   if (best.ok()) return best;
   double failed = least;
   for (int round = 1; round <= kLengthenings; ++round) {
-    CommonLength next = attempt(least * std::pow(kLengthening, round));
+    CommonLength next = attempt((least + latest) * std::pow(kLengthening, round) - latest);
     const bool ok = next.ok();
     if (ok || round == kLengthenings) best = std::move(next);
     if (ok) break;
-    failed = next.length;
+    failed = next.arrival_time;
   }
   for (int k = 0; best.ok() && k < kRefinements; ++k) {
-    CommonLength mid = attempt(0.5 * (failed + best.length));
+    CommonLength mid = attempt(0.5 * (failed + best.arrival_time));
     if (mid.ok()) best = std::move(mid);
-    else failed = mid.length;
+    else failed = mid.arrival_time;
   }
   return best;
 }

@@ -181,16 +181,20 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
     return report;
   }
 
-  // The least common length: the longest of the UAVs' shortest feasible lengths.
+  // The least arrival time (with unit speeds and no offsets, the least common length): the
+  // latest of the UAVs' least ones (their shortest feasible paths), never before departure.
+  const ArrivalSchedule schedule = ArrivalSchedule::of(scenario);
   std::size_t limiting = 0;
   for (std::size_t i = 1; i < n; ++i)
-    if (maps[i].flown()->length > maps[limiting].flown()->length) limiting = i;
-  const double least = maps[limiting].flown()->length;
-  progress(options, "optimal: least common length " + std::to_string(least) + " (set by " + problems[limiting].spec().id + ")");
+    if (schedule.least_arrival(i, maps[i].flown()->length) > schedule.least_arrival(limiting, maps[limiting].flown()->length))
+      limiting = i;
+  const double least = std::max(0.0, schedule.least_arrival(limiting, maps[limiting].flown()->length));
+  progress(options, std::string("optimal: least ") + (schedule.unit_equivalent() ? "common length " : "arrival time ") +
+                        std::to_string(least) + " (set by " + problems[limiting].spec().id + ")");
 
   std::vector<LengthAnchors> anchors;
   for (const FeasibleMap& m : maps) anchors.push_back({*m.flown(), m.feasible});
-  const CommonLength best = find_common_length(problems, anchors, least, scenario.separation, options, "optimal");
+  const CommonLength best = find_common_length(problems, anchors, schedule, least, scenario.separation, options, "optimal");
 
   for (std::size_t i = 0; i < n; ++i) {
     const bool served = !best.alternatives[i].empty();
@@ -199,8 +203,9 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
     u.status = served ? "solved" : "infeasible";
     if (!served) {
       const auto& lengths = u.search->feasible_lengths;
-      u.reason = u.id + ": no certified-feasible path of the common length " + std::to_string(best.length) +
-                 " found (equal-length constraint; " +
+      u.reason = u.id + ": no certified-feasible path of " +
+                 (schedule.unit_equivalent() ? "the common length " : "its scheduled length ") + std::to_string(best.lengths[i]) +
+                 " found (" + (schedule.unit_equivalent() ? "equal-length" : "arrival-schedule") + " constraint; " +
                  (maps[i].chain ? "its chain is " + std::to_string(maps[i].chain->length) + " long, " : std::string()) +
                  (lengths ? "its feasible grid lengths span [" + std::to_string(lengths->first) + ", " +
                                 std::to_string(lengths->second) + "]"
@@ -218,11 +223,13 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
     const auto [p, q] = best.separation.failing.front();
     report.status = "infeasible";
     report.reason = problems[p].spec().id + "/" + problems[q].spec().id + ": separation " +
-                    std::to_string(scenario.separation) + " not certified at any tried common length (up to " +
-                    std::to_string(best.length) + ")";
+                    std::to_string(scenario.separation) + " not certified at any tried " +
+                    (schedule.unit_equivalent() ? "common length" : "arrival time") + " (up to " +
+                    std::to_string(best.arrival_time) + ")";
   } else {
     report.status = "solved";
-    report.common_length = best.length;
+    report.arrival_time = best.arrival_time;
+    if (schedule.equal_lengths()) report.common_length = best.lengths.front();
   }
   finalize_status(report);
   return report;

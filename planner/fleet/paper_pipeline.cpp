@@ -26,9 +26,23 @@ std::string number(double v) {
   return s.str();
 }
 
+// The paper flies equal lengths at one speed: a schedule with offsets or several speeds is
+// refused (optimal mode plans it), naming the first key that makes it one.
+void require_equal_lengths(const Scenario& scenario) {
+  if (ArrivalSchedule::of(scenario).unit_equivalent()) return;
+  std::string key;
+  for (std::size_t i = 0; i < scenario.uavs.size() && key.empty(); ++i)
+    if (scenario.uavs[i].arrival_offset != 0) key = "uavs[" + std::to_string(i) + "].arrival_offset";
+  for (std::size_t i = 1; i < scenario.uavs.size() && key.empty(); ++i)
+    if (scenario.uavs[i].speed != scenario.uavs[0].speed) key = "uavs[" + std::to_string(i) + "].speed";
+  throw InputError(key, "paper mode plans the seed paper's equal lengths (one speed, no arrival offsets); "
+                        "plan arrival schedules with --mode optimal");
+}
+
 }  // namespace
 
 PlanReport plan_paper(const Scenario& scenario, const std::vector<UavProblem>& problems, const PlanOptions& options) {
+  require_equal_lengths(scenario);
   PlanReport report;
   report.scenario = scenario.name;
   report.mode = to_string(PlanMode::paper);
@@ -101,10 +115,11 @@ PlanReport plan_paper(const Scenario& scenario, const std::vector<UavProblem>& p
   for (const Candidate& c : current) reference = std::max(reference, c.length);
   std::vector<LengthAnchors> anchors;
   for (const Candidate& c : current) anchors.push_back({c, {}});
-  const CommonLength common = find_common_length(problems, anchors, reference, scenario.separation, options, "paper");
+  const CommonLength common =
+      find_common_length(problems, anchors, ArrivalSchedule::of(scenario), reference, scenario.separation, options, "paper");
   if (!common.short_of.empty()) {
     record("equal_length");
-    return fail(common.short_of.front(), "cannot be lengthened to the common length " + number(common.length) +
+    return fail(common.short_of.front(), "cannot be lengthened to the common length " + number(common.arrival_time) +
                                              " within its constraints");
   }
   for (std::size_t i = 0; i < n; ++i) current[i] = common.path(i);
@@ -112,7 +127,8 @@ PlanReport plan_paper(const Scenario& scenario, const std::vector<UavProblem>& p
   report.uavs = report.stages.back().uavs;
   for (UavReport& u : report.uavs) u.status = "solved";
   report.status = "solved";
-  report.common_length = common.length;
+  report.common_length = common.arrival_time;  // planned at unit speed
+  report.arrival_time = common.arrival_time;
   if (common.separation.tightest) {
     report.separation = *common.separation.tightest;
     report.separation_pair = {problems[common.separation.tightest_pair.first].spec().id,
@@ -122,7 +138,7 @@ PlanReport plan_paper(const Scenario& scenario, const std::vector<UavProblem>& p
     const auto [a, b] = common.separation.failing.front();
     report.status = "infeasible";
     report.reason = problems[a].spec().id + "/" + problems[b].spec().id + ": separation " + number(scenario.separation) +
-                    " not certified at any tried common length (up to " + number(common.length) + ")";
+                    " not certified at any tried common length (up to " + number(common.arrival_time) + ")";
   }
   finalize_status(report);
   return report;

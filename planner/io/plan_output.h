@@ -22,6 +22,8 @@ struct PlanOutputs {
 // gigabytes, and is almost certainly a wrong --dt or --speed.
 inline constexpr long kMaxTrajectoryRows = 1'000'000;
 
+// Each UAV's trajectory steps at its report `speed` (an arrival schedule's) and ends at its
+// `arrival_time`; a UAV without steps at `speed` (the command line's --speed).
 PlanOutputs compose_outputs(const PlanReport& report, std::string_view scenario_text, double speed, double dt);
 
 // Another file of the directory (e.g. a figure), written before report.json.

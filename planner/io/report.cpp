@@ -148,6 +148,8 @@ J uav_json(const UavReport& u) {
     j["segments"] = std::move(segments);
     j["length"] = number<J>(length);
   }
+  if (u.speed) j["speed"] = number<J>(*u.speed);
+  if (u.arrival_time) j["arrival_time"] = number<J>(*u.arrival_time);
   if (u.end_error) j["end_error"] = number<J>(*u.end_error);
   if (u.dubins_length) {
     j["dubins_length"] = number<J>(*u.dubins_length);
@@ -169,6 +171,7 @@ J report_json(const PlanReport& r) {
   j["status"] = r.status;
   if (r.reason) j["reason"] = *r.reason;
   if (r.common_length) j["common_length"] = number<J>(*r.common_length);
+  if (r.arrival_time) j["arrival_time"] = number<J>(*r.arrival_time);
   J uavs = J::array();
   for (const auto& u : r.uavs) uavs.push_back(uav_json<J>(u));
   j["uavs"] = std::move(uavs);
@@ -315,7 +318,7 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   keys(j, p, strict,
        {"id", "status", "reason", "c0", "c5", "start", "preimage", "segments", "bezier", "length", "end_error",
         "dubins_length", "length_over_dubins", "common_length_deviation", "curvature", "clearance",
-        "paper_offset_test", "search"});
+        "paper_offset_test", "search", "speed", "arrival_time"});
   UavReport u;
   u.id = string(required(j, p, "id"), member(p, "id"));
   if (const json* v = optional(j, "status")) u.status = string(*v, member(p, "status"));
@@ -334,6 +337,8 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   } else {
     u.segments.push_back(parse_curve(j, p, strict, pair(required(j, p, "start"), member(p, "start"))));
   }
+  if (const json* v = optional(j, "speed")) u.speed = finite_number(*v, member(p, "speed"));
+  if (const json* v = optional(j, "arrival_time")) u.arrival_time = finite_number(*v, member(p, "arrival_time"));
   if (const json* v = optional(j, "end_error")) u.end_error = real(*v, member(p, "end_error"));
   if (const json* v = optional(j, "dubins_length")) u.dubins_length = real(*v, member(p, "dubins_length"));
   for (const char* derived : {"length_over_dubins", "common_length_deviation"})
@@ -383,7 +388,8 @@ nlohmann::ordered_json to_ordered_json(const UavReport& uav) { return uav_json<o
 PlanReport parse_report(const nlohmann::json& doc) {
   const std::string root;
   object(doc, root);
-  only_keys(doc, root, {"scenario", "mode", "status", "reason", "common_length", "uavs", "separation", "stages"});
+  only_keys(doc, root,
+            {"scenario", "mode", "status", "reason", "common_length", "arrival_time", "uavs", "separation", "stages"});
   PlanReport r;
   if (const json* v = optional(doc, "scenario")) r.scenario = string(*v, "scenario");
   if (const json* v = optional(doc, "mode")) r.mode = string(*v, "mode");
@@ -394,6 +400,7 @@ PlanReport parse_report(const nlohmann::json& doc) {
   }
   if (const json* v = optional(doc, "reason")) r.reason = string(*v, "reason");
   if (const json* v = optional(doc, "common_length")) r.common_length = real(*v, "common_length");
+  if (const json* v = optional(doc, "arrival_time")) r.arrival_time = finite_number(*v, "arrival_time");
   r.uavs = parse_uavs(required(doc, root, "uavs"), "uavs");
   if (const json* v = optional(doc, "separation")) r.separation = parse_separation(*v, "separation", r.separation_pair);
   if (const json* v = optional(doc, "stages")) {

@@ -14,7 +14,8 @@
 // `nodes`, `exact_fallback` and (on failure) `witness_t`; separation carries `nodes` and
 // `witness_s` (when known); the report carries `mode`; a UAV carries `status`, `reason`,
 // `dubins_length`, `length_over_dubins`, `common_length_deviation`, `paper_offset_test` and
-// `search`; a multi-segment path's `curvature`/`clearance` carry `segment` (the segment of the
+// `search`; with an arrival schedule (report.md) the report carries `arrival_time` and a UAV
+// `speed` and `arrival_time`; a multi-segment path's `curvature`/`clearance` carry `segment` (the segment of the
 // witness or extreme) and its `segments` entries carry `bezier`, `length` and their own
 // `curvature`/`clearance`. Absent optionals
 // are omitted, never written as null.
@@ -77,6 +78,8 @@ struct UavReport {
   std::optional<double> common_length_deviation;
   std::optional<PaperOffsetReport> paper_offset_test;
   std::optional<SearchReport> search;
+  // Under an arrival schedule (report.md): the UAV's speed, and its arrival T + offset.
+  std::optional<double> speed, arrival_time;
 };
 
 struct StageReport {
@@ -89,7 +92,8 @@ struct PlanReport {
   std::optional<std::string> mode;    // "paper" or "optimal" (written by the planner)
   std::string status;                 // "solved" or "infeasible"
   std::optional<std::string> reason;  // with "infeasible": the UAV and the constraint not met
-  std::optional<double> common_length;
+  std::optional<double> common_length;  // solved, and every length the same
+  std::optional<double> arrival_time;   // solved under an arrival schedule: the fleet's T
   std::vector<UavReport> uavs;
   std::optional<SeparationCertificate> separation;
   std::optional<std::pair<std::string, std::string>> separation_pair;

@@ -568,12 +568,13 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
   sc.name = string(required(doc, root, "name"), "name");
   require_file_name(sc.name, "name", "it names the output files");
 
-  std::optional<double> default_rho, default_ds;
+  std::optional<double> default_rho, default_ds, default_speed;
   if (const json* d = optional(doc, "defaults")) {
     object(*d, "defaults");
-    only_keys(*d, "defaults", {"min_turn_radius", "safety_margin"});
+    only_keys(*d, "defaults", {"min_turn_radius", "safety_margin", "speed"});
     if (const json* v = optional(*d, "min_turn_radius")) default_rho = positive(*v, "defaults.min_turn_radius");
     if (const json* v = optional(*d, "safety_margin")) default_ds = non_negative(*v, "defaults.safety_margin");
+    if (const json* v = optional(*d, "speed")) default_speed = positive(*v, "defaults.speed");
   }
 
   const json& uavs = array(required(doc, root, "uavs"), "uavs");
@@ -582,7 +583,7 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     const std::string p = element("uavs", i);
     const json& u = object(uavs[i], p);
-    only_keys(u, p, {"id", "start", "goal", "min_turn_radius", "safety_margin"});
+    only_keys(u, p, {"id", "start", "goal", "min_turn_radius", "safety_margin", "speed", "arrival_offset"});
     UavSpec spec;
     spec.id = string(required(u, p, "id"), member(p, "id"));
     require_file_name(spec.id, member(p, "id"), "it names the trajectory file <id>.csv");
@@ -595,6 +596,13 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
     if (const json* v = optional(u, "safety_margin")) spec.safety_margin = non_negative(*v, member(p, "safety_margin"));
     else if (default_ds) spec.safety_margin = *default_ds;
     else fail(member(p, "safety_margin"), "missing (and no defaults.safety_margin)");
+    if (const json* v = optional(u, "speed")) spec.speed = positive(*v, member(p, "speed"));
+    else if (default_speed) spec.speed = *default_speed;
+    spec.speed_given = optional(u, "speed") || default_speed;
+    if (const json* v = optional(u, "arrival_offset")) {
+      spec.arrival_offset = non_negative(*v, member(p, "arrival_offset"));
+      spec.arrival_offset_given = true;
+    }
     sc.uavs.push_back(std::move(spec));
   }
 
@@ -616,6 +624,20 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
   if (const json* s = optional(doc, "separation")) sc.separation = non_negative(*s, "separation");
   if (ends == UnsafeEnds::reject) require_safe_ends(sc);
   return sc;
+}
+
+bool Scenario::speeds_given() const {
+  return std::any_of(uavs.begin(), uavs.end(), [](const UavSpec& u) { return u.speed_given; });
+}
+
+bool Scenario::has_arrival_schedule() const {
+  return speeds_given() || std::any_of(uavs.begin(), uavs.end(), [](const UavSpec& u) { return u.arrival_offset_given; });
+}
+
+bool apply_speed_option(Scenario& scenario, double speed) {
+  if (scenario.speeds_given()) return false;
+  for (UavSpec& u : scenario.uavs) u.speed = speed;
+  return true;
 }
 
 Scenario load_scenario(const std::string& path, UnsafeEnds ends) {

@@ -44,6 +44,10 @@ struct UavSpec {
   double goal_heading_deg = 0;
   double min_turn_radius = 0;        // rho > 0; kappa_max = 1 / rho
   double safety_margin = 0;          // d_s >= 0
+  double speed = 1;                  // v > 0, length units per second (default: defaults.speed, else 1)
+  double arrival_offset = 0;         // >= 0: arrives this long after the fleet's arrival time T
+  bool speed_given = false;          // `speed` came from the file (the UAV's or defaults.speed)
+  bool arrival_offset_given = false;
 };
 
 struct Scenario {
@@ -53,7 +57,17 @@ struct Scenario {
   std::vector<std::string> zone_ids;  // zone_ids[j] names zones[j]
   double separation = 0;              // 0: not required
   std::vector<std::string> warnings;  // accepted but questionable input (e.g. d_s <= rho)
+  // Any UAV's speed or arrival_offset given: the plan has an arrival schedule (its report
+  // carries arrival_time, speed); without, it is the equal-length plan (report.md).
+  bool speeds_given() const;
+  bool has_arrival_schedule() const;
 };
+
+// The command line's --speed (report.md): it applies only to a scenario that gives no speed at
+// all, which then flies every UAV at `speed` (scenario.uavs[i].speed; an equal-length plan, so
+// the lengths do not depend on it unless there are offsets). Returns false when the scenario
+// gives speeds: the option is ignored.
+bool apply_speed_option(Scenario& scenario, double speed);
 
 // A scenario's `zones` array on its own (every rule of scenario.md; messages name
 // "zones[j]..."), e.g. for certifying clearance outside a plan. Throws InputError.

@@ -25,7 +25,8 @@ TrajectoryRow row(const PHQuintic<double>& curve, double time, double s, double 
 
 }  // namespace
 
-std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> path, double speed, double dt) {
+std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> path, double speed, double dt,
+                                           std::optional<double> arrival) {
   if (!(std::isfinite(speed) && speed > 0)) throw std::invalid_argument("speed: expected a finite number > 0");
   if (!(std::isfinite(dt) && dt > 0)) throw std::invalid_argument("dt: expected a finite number > 0");
   const ChainArcLength along(path);
@@ -39,13 +40,14 @@ std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> pa
     const ChainArcLength::Location at = along.locate(s);
     rows.push_back(row(path[at.segment], time, s, at.t));
   }
-  rows.push_back(row(path.back(), length / speed, length, 1.0));
+  rows.push_back(row(path.back(), arrival.value_or(length / speed), length, 1.0));
   return rows;
 }
 
-std::string trajectory_csv(std::span<const PHQuintic<double>> path, double speed, double dt) {
+std::string trajectory_csv(std::span<const PHQuintic<double>> path, double speed, double dt,
+                           std::optional<double> arrival) {
   std::string out = "time,s,x,y,heading_deg,curvature\n";
-  for (const TrajectoryRow& r : trajectory_rows(path, speed, dt)) {
+  for (const TrajectoryRow& r : trajectory_rows(path, speed, dt, arrival)) {
     out += shortest_decimal(r.time);
     for (double v : {r.s, r.x, r.y, r.heading_deg, r.curvature}) {
       out += ',';

@@ -6,6 +6,7 @@
 
 #include "ph_quintic.h"
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,13 +18,16 @@ struct TrajectoryRow {
   double time, s, x, y, heading_deg, curvature;
 };
 
-// The rows at time k dt (s = speed k dt < L), then the arrival row at s = L, t = 1.
+// The rows at time k dt (s = speed k dt < L), then the arrival row at s = L, t = 1, time
+// `arrival` (a scheduled arrival, report.md; default L / speed).
 // speed and dt must be finite and > 0 (else std::invalid_argument).
-std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> path, double speed, double dt);
+std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> path, double speed, double dt,
+                                           std::optional<double> arrival = std::nullopt);
 
 // CSV with header `time,s,x,y,heading_deg,curvature`; heading in degrees counter-clockwise
 // from +x, curvature signed (positive turning left): trajectory_rows in shortest round-trip form.
-std::string trajectory_csv(std::span<const PHQuintic<double>> path, double speed, double dt);
+std::string trajectory_csv(std::span<const PHQuintic<double>> path, double speed, double dt,
+                           std::optional<double> arrival = std::nullopt);
 
 // v in the shortest decimal form that reads back to the same binary64 ("-0" is written "0"):
 // how phplan's CSV files write numbers.

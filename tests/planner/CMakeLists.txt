@@ -5,6 +5,8 @@ phplan_test(planner_report_test report_test.cpp LIBS phplan_planner)
 phplan_test(planner_verify_test verify_test.cpp LIBS phplan_planner)
 phplan_test(planner_plan_test plan_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_plan_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+phplan_test(planner_arrival_test arrival_test.cpp LIBS phplan_planner)
+target_compile_definitions(planner_arrival_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The command line, end to end: exit codes 0 (claims hold), 1 (a claim fails), 2 (bad input).
 function(phplan_cli_test name code pattern)
@@ -50,4 +52,9 @@ phplan_plan_test(missing_scenario 2 NOTHING ARGS ${data}/no-such-scenario.json O
 phplan_plan_test(bad_mode 2 NOTHING ARGS --mode best)
 phplan_plan_test(bad_dt 2 NOTHING ARGS --dt 0 OUTPUT "--dt")
 phplan_plan_test(bad_speed 2 NOTHING ARGS --speed nan OUTPUT "--speed")
+# Arrival schedules: --speed is ignored (with a warning) where the scenario gives speeds; the
+# plan verifies; paper mode refuses a schedule it cannot fly, naming the key.
+phplan_plan_test(merge_schedule 0 VERIFY ARGS ${data}/merge-8.json --speed 3 --no-figures
+                 FILES report.json M1.csv M8.csv OUTPUT "warning: --speed ignored.*solved, arrival time")
+phplan_plan_test(paper_schedule 2 NOTHING ARGS ${data}/merge-8.json --mode paper OUTPUT "uavs\\[1\\]\\.arrival_offset: paper mode")
 phplan_plan_test(unsafe_start 2 NOTHING ARGS ${data}/near-zone-scenario.json OUTPUT "uavs\\[1\\]\\.start: .*no path can be safe")

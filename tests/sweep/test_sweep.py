@@ -25,7 +25,7 @@ SCENARIOS = {
     "boxed": SOURCE / "tests/planner/data/boxed-scenario.json",
     "typo": SOURCE / "tests/planner/data/typo-scenario.json",
 }
-COLUMNS = ["scenario", "status", "common_length", "max_length_over_dubins", "seconds", "certificate_nodes", "message"]
+COLUMNS = ["scenario", "status", "common_length", "arrival_time", "max_length_over_dubins", "seconds", "certificate_nodes", "message"]
 
 
 def phplan(*args, **kwargs):
