@@ -7,6 +7,8 @@ phplan_test(planner_plan_test plan_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_plan_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 phplan_test(planner_ed269_zones_test ed269_zones_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_ed269_zones_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+phplan_test(planner_arrival_test arrival_test.cpp LIBS phplan_planner)
+target_compile_definitions(planner_arrival_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The command line, end to end: exit codes 0 (claims hold), 1 (a claim fails), 2 (bad input).
 function(phplan_cli_test name code pattern)
@@ -26,6 +28,9 @@ phplan_cli_test(verify_unknown_key 2 "uavs\\[0\\]\\.goal\\.heading_dg: unknown k
 phplan_cli_test(verify_foreign_chain_ok 0 "all claims hold" verify ${data}/reversal-scenario.json ${data}/reversal-chain-foreign.json)
 phplan_cli_test(verify_chain_broken_joint 1 "joint 1 \\(segments\\[1\\] -> segments\\[2\\]\\) is not G2: curvature gap"
                 verify ${data}/reversal-scenario.json ${data}/reversal-chain-broken.json)
+# A start within its safety margin of a zone: judged (the other UAV's certificates printed too).
+phplan_cli_test(verify_unsafe_start_judged 1 "A .* ok, -.*B .*FAIL.*FAILED: B: clearance 0.754702[0-9]* not certified.*zone Y"
+                verify ${data}/near-zone-scenario.json ${data}/near-zone-report-foreign.json)
 phplan_cli_test(verify_missing_file 2 "no-such-report\\.json" verify ${data}/gentle-scenario.json ${data}/no-such-report.json)
 
 # `phplan plan` end to end: what it leaves in the output directory for each outcome.
@@ -69,3 +74,9 @@ phplan_zones_test(origin_not_numbers 2 "--origin: expected 2" "" ${data}/ed269-z
 phplan_zones_test(bad_altitude 2 "--origin-altitude" "" ${data}/ed269-zones.json --origin 48.85,2.35 --origin-altitude nan)
 phplan_zones_test(missing_origin 2 "--origin is required" "" ${data}/ed269-zones.json)
 phplan_zones_test(missing_file 2 "no-such-zones\\.json" "" ${data}/no-such-zones.json --origin 48.85,2.35)
+# Arrival schedules: --speed is ignored (with a warning) where the scenario gives speeds; the
+# plan verifies; paper mode refuses a schedule it cannot fly, naming the key.
+phplan_plan_test(merge_schedule 0 VERIFY ARGS ${data}/merge-8.json --speed 3 --no-figures
+                 FILES report.json M1.csv M8.csv OUTPUT "warning: --speed ignored.*solved, arrival time")
+phplan_plan_test(paper_schedule 2 NOTHING ARGS ${data}/merge-8.json --mode paper OUTPUT "uavs\\[1\\]\\.arrival_offset: paper mode")
+phplan_plan_test(unsafe_start 2 NOTHING ARGS ${data}/near-zone-scenario.json OUTPUT "uavs\\[1\\]\\.start: .*no path can be safe")

@@ -171,6 +171,24 @@ TEST(Scenario, WarnsWhenSafetyMarginDoesNotExceedTurnRadius) {
   EXPECT_NE(sc.warnings[0].find("UAV1"), std::string::npos) << sc.warnings[0];
 }
 
+TEST(Scenario, NoSafetyMarginWarningWithoutZones) {
+  json doc = sample();
+  doc["uavs"][1]["safety_margin"] = 3.0;  // d_s == rho, but nothing to keep clear of
+  doc.erase("zones");
+  EXPECT_TRUE(parse_scenario(doc).warnings.empty());
+  doc["zones"] = json::array();
+  EXPECT_TRUE(parse_scenario(doc).warnings.empty());
+}
+
+TEST(Scenario, UnsafeEndsAreAcceptedOnlyWhenAsked) {
+  json doc = sample();
+  doc["uavs"][0]["start"] = {{"x", 12}, {"y", 8}, {"heading_deg", 0}};  // inside Z1
+  EXPECT_THROW(parse_scenario(doc), InputError);
+  const Scenario sc = parse_scenario(doc, UnsafeEnds::accept);
+  EXPECT_EQ(sc.uavs[0].start.x, 12);
+  EXPECT_EQ(sc.uavs.size(), 2u);
+}
+
 TEST(Scenario, HeadingsAreReducedToRadians) {
   json doc = sample();
   doc["uavs"][0]["start"]["heading_deg"] = 450.0;
