@@ -16,7 +16,7 @@ add_library(phplan_planner STATIC
   io/report.cpp
   io/trajectory.cpp
   io/plan_output.cpp
-  route/via_route.cpp
+  route/route_search.cpp
   path/zone_index.cpp
   path/uav_problem.cpp
   path/path_search.cpp

@@ -5,7 +5,7 @@
 #include "measures.h"
 #include "ph_chain.h"
 #include "plan.h"
-#include "via_route.h"
+#include "route_search.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,6 +27,13 @@ constexpr int kChainKappaSamples = 64, kChainClearanceSamples = 48;
 // A via route keeps this many turn radii beyond the safety margin from the zones (the chain
 // cuts the route's corners).
 constexpr double kRouteRoom = 0.1;
+// The refinement's margin below the bounds (relative; the clearance's in turn radii).
+constexpr double kRefineMargin = 1e-3;
+// Routes tried per UAV (distinct classes around the zones), how far beyond the chord's box
+// zones are considered (in turn radii, beyond the chord), and how much longer than the best
+// chain a route may be to be tried.
+constexpr int kRoutes = 3;
+constexpr double kRouteReach = 4, kRouteCut = 1.05;
 // Skeletons a quick chain search tries (direct ones only), and the chains its refinements fit
 // at most.
 constexpr std::size_t kQuickSkeletons = 2;
@@ -113,44 +120,80 @@ std::optional<Candidate> UavProblem::certified_chain(ChainCandidate chain) const
   return c;
 }
 
-std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
+RouteSearch UavProblem::routes_around_zones() const {
   const double rho = spec_.min_turn_radius;
-  const JointPattern arcs_only{.min_straight = INFINITY}, with_straights{};
-  // Via poses around the zones near the straight line, when it is blocked (via_route.h).
   const Pose& from = spec_.start;
   const Pose& to = spec_.goal;
   const std::array<double, 4> ends{std::min(from.x, to.x), std::min(from.y, to.y), std::max(from.x, to.x), std::max(from.y, to.y)};
-  std::vector<Pose> route{from};
-  if (search == ChainSearch::full) {
-    std::vector<Zone> near;
-    for (int k : zones_.near(ends, scale_ + 4 * rho)) near.push_back(zones_.zones()[k]);
-    for (const Pose& via : via_route(from, to, near, spec_.safety_margin + kRouteRoom * rho)) route.push_back(via);
+  const std::vector<int> near_ids = zones_.near(ends, scale_ + kRouteReach * rho);
+  std::vector<Zone> near;
+  for (int k : near_ids) near.push_back(zones_.zones()[k]);
+  const Complex<double> start{from.x, from.y}, goal{to.x, to.y};
+  // With room for the chain to cut corners first; where that closes a gap, as tight as the
+  // chain's own margin.
+  RouteSearch found;
+  for (double room : {kRouteRoom, kRefineMargin}) {
+    const double clearance = spec_.safety_margin + room * rho;
+    found = search_routes(start, goal, near, clearance, kRoutes);
+    if (found.routes.empty()) continue;
+    for (Route& r : found.routes) r = pull_taut(r, start, goal, near, spec_.safety_margin + std::max(0.5 * room, kRefineMargin) * rho);
+    break;
   }
-  route.push_back(to);
-  // Skeletons in the order they tend to give short chains (a route around zones first, then the
-  // shortest Dubins word of a slightly larger radius, ...): the first certified chain within
-  // kGoodChain of the Dubins bound is kept, else the shortest certified one.
+  for (int& z : found.closing_zones) z = near_ids[z];
+  return found;
+}
+
+std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
+  const double rho = spec_.min_turn_radius;
+  const JointPattern arcs_only{.min_straight = INFINITY}, with_straights{};
+  const Pose& from = spec_.start;
+  const Pose& to = spec_.goal;
+  // Via poses on the shortest routes around the zones, when they block the straight line (the
+  // first route has corners): start, the corners' poses, goal.
+  std::vector<std::vector<Pose>> routes;
+  std::vector<double> route_lengths;
+  if (search == ChainSearch::full) {
+    const RouteSearch found = routes_around_zones();
+    if (!found.routes.empty() && !found.routes.front().corners.empty())
+      for (const Route& r : found.routes) {
+        std::vector<Pose> poses{from};
+        for (const Pose& via : via_poses(r, {from.x, from.y}, {to.x, to.y})) poses.push_back(via);
+        poses.push_back(to);
+        routes.push_back(std::move(poses));
+        route_lengths.push_back(r.length);
+      }
+  }
+  // Skeletons in the order they tend to give short chains (the routes around zones first, then
+  // the shortest Dubins word of a slightly larger radius, ...): the first certified chain within
+  // kGoodChain of the Dubins bound is kept, else the shortest certified one. A route's variants
+  // end at its first certified chain.
   struct Skeleton {
     JointPattern pattern;
     double inflation;
-    std::size_t word_rank;  // among the words that exist, by skeleton length; via routes: -1
+    std::size_t word_rank;  // among the words that exist, by skeleton length (Dubins skeletons)
+    std::size_t route;      // index into routes, or kDirect
   };
-  constexpr std::size_t kRoute = static_cast<std::size_t>(-1);
+  constexpr std::size_t kDirect = static_cast<std::size_t>(-1);
   std::vector<Skeleton> skeletons;
-  if (route.size() > 2)
-    skeletons = {{arcs_only, 1.05, kRoute}, {with_straights, 1.05, kRoute}, {arcs_only, 1.2, kRoute}, {with_straights, 1.2, kRoute}};
-  for (const Skeleton& k : {Skeleton{arcs_only, 1.05, 0}, {with_straights, 1.05, 0}, {arcs_only, 1.2, 0}, {with_straights, 1.2, 0},
-                            {arcs_only, 1.05, 1}, {with_straights, 1.05, 1}, {arcs_only, 1.5, 0}, {arcs_only, 1.2, 1},
-                            {arcs_only, 1.05, 2}})
+  for (std::size_t r = 0; r < routes.size(); ++r)
+    for (const auto& [pattern, inflation] : {std::pair{arcs_only, 1.05}, {with_straights, 1.05}, {arcs_only, 1.2}, {with_straights, 1.2}})
+      skeletons.push_back({pattern, inflation, 0, r});
+  for (const Skeleton& k : {Skeleton{arcs_only, 1.05, 0, kDirect}, {with_straights, 1.05, 0, kDirect}, {arcs_only, 1.2, 0, kDirect},
+                            {with_straights, 1.2, 0, kDirect}, {arcs_only, 1.05, 1, kDirect}, {with_straights, 1.05, 1, kDirect},
+                            {arcs_only, 1.5, 0, kDirect}, {arcs_only, 1.2, 1, kDirect}, {arcs_only, 1.05, 2, kDirect}})
     skeletons.push_back(k);
   const double good = kGoodChain * dubins_shortest_path(from, to, rho).length();
   std::optional<Candidate> best;
+  std::vector<bool> route_done(routes.size(), false);
   if (search == ChainSearch::quick) skeletons.resize(kQuickSkeletons);
   for (const Skeleton& k : skeletons) {
     if (best && best->length <= good) break;
     std::optional<std::vector<Knot>> knots;
-    if (k.word_rank == kRoute) {
-      knots = route_knots(route, k.inflation * rho, k.pattern);
+    if (k.route != kDirect) {
+      // A route far longer than the best chain cannot give a shorter one (chains cut its corners
+      // by little).
+      if (route_done[k.route] || (best && route_lengths[k.route] > kRouteCut * best->length)) continue;
+      knots = route_knots(routes[k.route], k.inflation * rho, k.pattern);
     } else {
       std::vector<std::pair<double, DubinsWord>> words;
       for (DubinsWord w : kDubinsWords)
@@ -162,11 +205,12 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
     auto chain = fit_chain(*knots, kappa_max());
     if (!chain) continue;
     // The estimates' margin below the bounds, widened once when the certificates disagree.
-    for (double margin : {1e-3, 1e-2}) {
+    for (double margin : {kRefineMargin, 10 * kRefineMargin}) {
       chain = refine_chain(*chain, kappa_max(), rho, [&](const PHQuintic<double>& s) { return segment_excess(s, margin); },
                            std::nullopt, {.fits = search == ChainSearch::quick ? kQuickRefineFits : RefineLimits{}.fits});
       if (auto c = certified_chain(*chain)) {
         if (!best || c->length < best->length) best = std::move(c);
+        if (k.route != kDirect) route_done[k.route] = true;
         break;
       }
     }
@@ -176,7 +220,7 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
 
 std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double target) const {
   const double rho = spec_.min_turn_radius;
-  const auto excess = [&](const PHQuintic<double>& s) { return segment_excess(s, 1e-3); };
+  const auto excess = [&](const PHQuintic<double>& s) { return segment_excess(s, kRefineMargin); };
   const auto solved = [&](const ChainCandidate& chain) -> std::optional<Candidate> {
     const auto exact = solve_chain_length(chain, target, kCommonLengthTolerance, kappa_max(), rho, excess);
     return exact ? certified_chain(*exact) : std::nullopt;

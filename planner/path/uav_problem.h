@@ -6,6 +6,7 @@
 
 #include "chain_path.h"
 #include "report.h"
+#include "route_search.h"
 #include "scenario.h"
 #include "zone_index.h"
 
@@ -59,11 +60,14 @@ class UavProblem {
   double clearance_estimate(const PHQuintic<double>& curve) const;
 
   // The shortest certified-feasible chain found from skeletons of this UAV's poses
-  // (docs/planner.md, "Chains"): `full` tries the skeletons on a route around the zones (when
+  // (docs/planner.md, "Chains"): `full` tries the skeletons on the routes around the zones (when
   // they block the straight line) and every Dubins skeleton, `quick` the first two Dubins
   // skeletons with shorter refinements (to see whether a chain beats a feasible single quintic
   // close to the Dubins bound); nullopt when none is found.
   enum class ChainSearch { quick, full };
+  // The shortest routes of distinct classes around the zones near the start and goal
+  // (route_search.h), pulled taut, or the zones that close the way (indices into zones()).
+  RouteSearch routes_around_zones() const;
   std::optional<Candidate> shortest_chain(ChainSearch search = ChainSearch::full) const;
   // A certified-feasible chain of length `target` (kCommonLengthTolerance): `c`'s chain solved to
   // it when `c` is a chain and that works, else a chain on a detour skeleton of about that

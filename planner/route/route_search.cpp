@@ -1,0 +1,297 @@
+#include "route_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <tuple>
+#include <queue>
+
+namespace phplan {
+namespace {
+
+using P = Complex<double>;
+
+
+double length(const P& a) { return std::hypot(a.re, a.im); }
+
+double point_segment_distance(const P& p, const P& a, const P& b) {
+  const P e = b - a;
+  const double len2 = norm2(e);
+  const double t = len2 > 0 ? std::clamp(dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
+  return length(p - (a + t * e));
+}
+
+bool segments_cross(const P& a, const P& b, const P& c, const P& d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+bool inside_polygon(const P& p, const std::vector<P>& v) {
+  bool in = false;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
+    if ((v[i].im > p.im) != (v[j].im > p.im) && p.re < (v[j].re - v[i].re) * (p.im - v[i].im) / (v[j].im - v[i].im) + v[i].re)
+      in = !in;
+  return in;
+}
+
+// Does the segment a-b keep `clearance` from the zone?
+bool keeps_clear(const P& a, const P& b, const Zone& zone, double clearance) {
+  if (const auto* d = std::get_if<DiscZone>(&zone)) return point_segment_distance(d->center, a, b) >= d->radius + clearance;
+  const auto& v = std::get<PolygonZone>(zone).vertices;
+  if (inside_polygon(a, v)) return false;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const P& c = v[i];
+    const P& d = v[(i + 1) % v.size()];
+    if (segments_cross(a, b, c, d)) return false;
+    const double gap = std::min({point_segment_distance(c, a, b), point_segment_distance(d, a, b),
+                                 point_segment_distance(a, c, d), point_segment_distance(b, c, d)});
+    if (gap < clearance) return false;
+  }
+  return true;
+}
+
+// Inflations are circumscribed by polygons: a disc's of this many sides, a polygon corner's arc
+// cut into pieces of at most this angle.
+constexpr int kDiscSides = 32;
+constexpr double kArcPiece = std::numbers::pi / 16;
+// Segments tangent to an inflation pass at the clearance up to rounding.
+constexpr double kTangentSlack = 1e-9;
+// Labels settled at most (a search that gets there ends with what it found).
+constexpr long kMaxSettled = 200000;
+
+struct Node {
+  P at;
+  int zone;  // the zone whose inflation it circumscribes; -1 for the start and the goal
+};
+
+std::vector<Node> inflation_nodes(std::span<const Zone> zones, double clearance) {
+  std::vector<Node> out;
+  for (int z = 0; z < static_cast<int>(zones.size()); ++z) {
+    if (const auto* d = std::get_if<DiscZone>(&zones[z])) {
+      const double r = (d->radius + clearance) / std::cos(std::numbers::pi / kDiscSides);
+      for (int k = 0; k < kDiscSides; ++k) {
+        const double a = 2 * std::numbers::pi * k / kDiscSides;
+        out.push_back({d->center + P(r * std::cos(a), r * std::sin(a)), z});
+      }
+      continue;
+    }
+    const auto& v = std::get<PolygonZone>(zones[z]).vertices;
+    const std::size_t n = v.size();
+    double area = 0;
+    for (std::size_t i = 0; i < n; ++i) area += cross(v[i], v[(i + 1) % n]);
+    const double orientation = area > 0 ? 1 : -1;  // counter-clockwise: outer normals on the right of edges
+    const auto outer_normal_angle = [&](const P& a, const P& b) {
+      const P e = b - a;
+      return std::atan2(-orientation * e.re, orientation * e.im);
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      const P& prev = v[(i + n - 1) % n];
+      const P& next = v[(i + 1) % n];
+      if (orientation * cross(v[i] - prev, next - v[i]) <= 0) continue;  // reflex or straight: no corner outside
+      const double from = outer_normal_angle(prev, v[i]);
+      double turn = outer_normal_angle(v[i], next) - from;
+      while (turn <= 0) turn += 2 * std::numbers::pi;
+      while (turn > 2 * std::numbers::pi) turn -= 2 * std::numbers::pi;
+      const int pieces = std::max(1, static_cast<int>(std::ceil(turn / kArcPiece)));
+      const double half = turn / (2 * pieces), r = clearance / std::cos(half);
+      for (int k = 0; k < pieces; ++k) {
+        const double a = from + (2 * k + 1) * half;
+        out.push_back({v[i] + P(r * std::cos(a), r * std::sin(a)), z});
+      }
+    }
+  }
+  return out;
+}
+
+// The frame of the signature's rays: along the chord from start to goal (the start's x axis
+// when they coincide), one reference point per zone and the side its ray goes to.
+struct RayFrame {
+  P origin, along, across;
+  std::vector<P> reference;  // in (along, across) coordinates
+  std::vector<double> side;
+
+  RayFrame(const P& start, const P& goal, std::span<const Zone> zones) : origin(start) {
+    const P chord = goal - start;
+    const double l = length(chord);
+    along = l > 0 ? chord / l : P(1, 0);
+    across = P(-along.im, along.re);
+    for (const Zone& zone : zones) {
+      const P p = local(std::holds_alternative<DiscZone>(zone) ? std::get<DiscZone>(zone).center
+                                                               : std::get<PolygonZone>(zone).vertices.front());
+      reference.push_back(p);
+      side.push_back(p.im < 0 ? -1 : 1);
+    }
+  }
+  P local(const P& p) const { return {dot(p - origin, along), dot(p - origin, across)}; }
+  // The signed crossings of segment a-b with each zone's ray, added to `signature`.
+  void add_crossings(const P& a_world, const P& b_world, std::vector<int>& signature) const {
+    const P a = local(a_world), b = local(b_world);
+    for (std::size_t z = 0; z < reference.size(); ++z) {
+      const double au = a.re - reference[z].re, bu = b.re - reference[z].re;
+      if ((au < 0) == (bu < 0)) continue;
+      const double w = a.im + au / (au - bu) * (b.im - a.im);
+      if ((w - reference[z].im) * side[z] > 0) signature[z] += bu > au ? 1 : -1;
+    }
+  }
+};
+
+}  // namespace
+
+double signed_distance_estimate(const Complex<double>& p, const Zone& zone) {
+  if (const auto* d = std::get_if<DiscZone>(&zone)) return length(p - d->center) - d->radius;
+  const auto& v = std::get<PolygonZone>(zone).vertices;
+  double boundary = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < v.size(); ++i) boundary = std::min(boundary, point_segment_distance(p, v[i], v[(i + 1) % v.size()]));
+  return inside_polygon(p, v) ? -boundary : boundary;
+}
+
+
+RouteSearch search_routes(const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
+                          double clearance, int count) {
+  const double tested = clearance * (1 - kTangentSlack);
+  const auto clear_of_all = [&](const P& a, const P& b) {
+    return std::all_of(zones.begin(), zones.end(), [&](const Zone& z) { return keeps_clear(a, b, z, tested); });
+  };
+  std::vector<Node> nodes{{start, -1}, {goal, -1}};
+  for (const Node& n : inflation_nodes(zones, clearance))
+    if (clear_of_all(n.at, n.at)) nodes.push_back(n);
+  const std::size_t n = nodes.size();
+  std::vector<signed char> seen(n * n, -1);  // the edge tests, made as the search needs them
+  const auto visible = [&](std::size_t i, std::size_t j) {
+    signed char& s = seen[std::min(i, j) * n + std::max(i, j)];
+    if (s < 0) s = clear_of_all(nodes[i].at, nodes[j].at) ? 1 : 0;
+    return s == 1;
+  };
+  const RayFrame frame(start, goal, zones);
+
+  struct Label {
+    double g;
+    std::size_t node;
+    long parent;  // index into `settled`, -1 for the start
+  };
+  struct Settled {
+    Label label;
+    std::vector<int> signature;
+  };
+  std::vector<Settled> settled;
+  std::vector<std::vector<long>> at_node(n);
+  using Item = std::tuple<double, long, Label>;  // (g + distance to goal, push order, label)
+  const auto later = [](const Item& a, const Item& b) {
+    return std::get<0>(a) != std::get<0>(b) ? std::get<0>(a) > std::get<0>(b) : std::get<1>(a) > std::get<1>(b);
+  };
+  std::priority_queue<Item, std::vector<Item>, decltype(later)> open(later);
+  long pushed = 0;
+  open.push({length(goal - start), pushed++, Label{0, 0, -1}});
+  RouteSearch out;
+  while (!open.empty() && static_cast<int>(out.routes.size()) < count && static_cast<long>(settled.size()) < kMaxSettled) {
+    const Label label = std::get<2>(open.top());
+    open.pop();
+    std::vector<int> signature(zones.size(), 0);
+    if (label.parent >= 0) {
+      signature = settled[label.parent].signature;
+      frame.add_crossings(nodes[settled[label.parent].label.node].at, nodes[label.node].at, signature);
+      if (std::any_of(signature.begin(), signature.end(), [](int s) { return s < 0 || s > 1; })) continue;
+    }
+    auto& here = at_node[label.node];
+    if (static_cast<int>(here.size()) >= count) continue;
+    if (std::any_of(here.begin(), here.end(), [&](long k) { return settled[k].signature == signature; })) continue;
+    here.push_back(static_cast<long>(settled.size()));
+    settled.push_back({label, std::move(signature)});
+    const long self = static_cast<long>(settled.size()) - 1;
+    if (label.node == 1) {
+      Route r;
+      r.length = label.g;
+      r.signature = settled[self].signature;
+      for (long k = settled[self].label.parent; k > 0; k = settled[k].label.parent) r.corners.push_back(nodes[settled[k].label.node].at);
+      std::reverse(r.corners.begin(), r.corners.end());
+      out.routes.push_back(std::move(r));
+      continue;
+    }
+    for (std::size_t j = 1; j < n; ++j) {
+      if (j == label.node || static_cast<int>(at_node[j].size()) >= count || !visible(label.node, j)) continue;
+      const double g = label.g + length(nodes[j].at - nodes[label.node].at);
+      open.push({g + length(goal - nodes[j].at), pushed++, Label{g, j, self}});
+    }
+  }
+  if (!out.routes.empty()) return out;
+  // No route: the end with the smaller free region is enclosed; name what blocks its sight lines.
+  const auto reachable = [&](std::size_t from) {
+    std::vector<bool> in(n, false);
+    std::vector<std::size_t> stack{from};
+    in[from] = true;
+    while (!stack.empty()) {
+      const std::size_t i = stack.back();
+      stack.pop_back();
+      for (std::size_t j = 0; j < n; ++j)
+        if (!in[j] && visible(i, j)) { in[j] = true; stack.push_back(j); }
+    }
+    return in;
+  };
+  const std::vector<bool> from_start = reachable(0), from_goal = reachable(1);
+  const auto size = [](const std::vector<bool>& v) { return std::count(v.begin(), v.end(), true); };
+  const std::vector<bool>& enclosed = size(from_goal) < size(from_start) ? from_goal : from_start;
+  std::vector<bool> closing(zones.size(), false);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!enclosed[i]) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (enclosed[j]) continue;
+      int nearest = -1;
+      double nearest_distance = INFINITY;
+      for (int z = 0; z < static_cast<int>(zones.size()); ++z) {
+        if (keeps_clear(nodes[i].at, nodes[j].at, zones[z], tested)) continue;
+        const double d = signed_distance_estimate(nodes[i].at, zones[z]);
+        if (d < nearest_distance) { nearest_distance = d; nearest = z; }
+      }
+      if (nearest >= 0) closing[nearest] = true;
+    }
+  }
+  for (int z = 0; z < static_cast<int>(zones.size()); ++z)
+    if (closing[z]) out.closing_zones.push_back(z);
+  return out;
+}
+
+Route pull_taut(const Route& route, const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
+                double clearance) {
+  const RayFrame frame(start, goal, zones);
+  std::vector<P> points{start};
+  points.insert(points.end(), route.corners.begin(), route.corners.end());
+  points.push_back(goal);
+  const auto crossings = [&](std::size_t from, std::size_t to) {  // along the polyline points[from..to]
+    std::vector<int> s(zones.size(), 0);
+    for (std::size_t k = from; k < to; ++k) frame.add_crossings(points[k], points[k + 1], s);
+    return s;
+  };
+  const auto shortcut_keeps_class = [&](std::size_t from, std::size_t to) {
+    std::vector<int> s(zones.size(), 0);
+    frame.add_crossings(points[from], points[to], s);
+    return s == crossings(from, to) &&
+           std::all_of(zones.begin(), zones.end(), [&](const Zone& z) { return keeps_clear(points[from], points[to], z, clearance); });
+  };
+  Route out;
+  out.signature = route.signature;
+  // From each kept point, the farthest later point it sees within the class.
+  for (std::size_t i = 0; i + 1 < points.size();) {
+    std::size_t next = i + 1;
+    for (std::size_t j = points.size() - 1; j > i + 1; --j)
+      if (shortcut_keeps_class(i, j)) { next = j; break; }
+    out.length += length(points[next] - points[i]);
+    if (next + 1 < points.size()) out.corners.push_back(points[next]);
+    i = next;
+  }
+  return out;
+}
+
+std::vector<Pose> via_poses(const Route& route, const Complex<double>& start, const Complex<double>& goal) {
+  std::vector<Pose> out;
+  const auto& c = route.corners;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const P in = c[k] - (k == 0 ? start : c[k - 1]);
+    const P out_dir = (k + 1 == c.size() ? goal : c[k + 1]) - c[k];
+    const P bisector = in / length(in) + out_dir / length(out_dir);
+    out.push_back({c[k].re, c[k].im, std::atan2(bisector.im, bisector.re)});
+  }
+  return out;
+}
+
+}  // namespace phplan
