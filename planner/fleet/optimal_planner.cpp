@@ -111,6 +111,20 @@ Candidate least_violating(const UavProblem& problem, const FeasibleMap& map) {
   return *best;
 }
 
+// Why a UAV has neither a single quintic nor a chain: a blockage (the zones closing the way),
+// or the routes and skeletons tried that failed certification.
+std::string no_chain_reason(const UavProblem& problem, const std::vector<std::string>& zone_ids) {
+  const RouteSearch routes = problem.routes_around_zones();
+  if (routes.routes.empty()) {
+    std::string ids;
+    for (int z : routes.closing_zones) ids += (ids.empty() ? "" : ", ") + zone_ids[z];
+    return "no route keeps its safety margin from the zones: " + (ids.empty() ? std::string("(none named)") : ids) +
+           " close the way (route search, docs/planner.md \"Routes\")";
+  }
+  return "no certified-feasible path in the searched (c0, c5) range nor a certified chain on its " +
+         std::to_string(routes.routes.size()) + " routes around the zones and its Dubins skeletons";
+}
+
 }  // namespace
 
 PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>& problems, const PlanOptions& options) {
@@ -168,9 +182,8 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
       UavReport u = problems[i].certify(ok ? *maps[i].flown() : least_violating(problems[i], maps[i]), scenario.zone_ids, false);
       u.search = search_of(i);
       u.status = ok ? "solved" : "infeasible";
-      if (!ok)
-        u.reason = u.id + ": no certified-feasible path in the searched (c0, c5) range nor a chain on its Dubins skeletons; "
-                          "least violating: " + violation(u);
+      if (!ok) u.reason = u.id + ": " + (options.chains ? no_chain_reason(problems[i], scenario.zone_ids) : std::string(
+                            "no certified-feasible path in the searched (c0, c5) range")) + "; least violating: " + violation(u);
       report.uavs.push_back(std::move(u));
     }
     report.status = "infeasible";

@@ -43,6 +43,8 @@ constexpr double kGoodChain = 1.1;
 // Detours for a chain of a given length: the skeleton's radius in turn radii, and how much
 // shorter than the target the skeleton is made (the chain then grows to the target).
 constexpr double kDetourInflation = 1.05, kDetourShortfall = 0.02;
+// Where on the path a detour's via pose is pushed out from (fractions of its length).
+constexpr double kDetourAt[] = {0.5, 1.0 / 3, 2.0 / 3};
 
 std::optional<Candidate> candidate(double c0, double c5, int branch, const PHQuintic<double>& curve) {
   Candidate c{c0, c5, branch, curve, round_to_nearest(curve.convert<Rational>().arc_length()), nullptr};
@@ -227,35 +229,50 @@ std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double 
   };
   if (c.chain)
     if (auto done = solved(*c.chain)) return done;
-  // Much longer than the path: a detour through a via pose beside the middle of the chord (on
-  // either side), its offset bisected until the skeleton (Dubins legs of 1.05 rho) is nearly the
-  // target long; then the chain on it is brought to the target.
+  // A detour: a via pose on the path (at half, then a third and two thirds of its length, then
+  // the middle of the chord), heading along it, pushed out along the normal (either side), its
+  // offset bisected until the skeleton (Dubins legs of 1.05 rho) is nearly the target long; then
+  // the chain on it is brought to the target.
   const Pose& from = spec_.start;
   const Pose& to = spec_.goal;
-  const double dx = to.x - from.x, dy = to.y - from.y, chord = std::max(std::hypot(dx, dy), 1e-300);
-  const double heading = std::atan2(dy, dx), radius = kDetourInflation * rho;
-  const auto route_at = [&](double offset) {
-    const Pose via{0.5 * (from.x + to.x) - offset * dy / chord, 0.5 * (from.y + to.y) + offset * dx / chord, heading};
-    return std::vector<Pose>{from, via, to};
+  const double radius = kDetourInflation * rho;
+  struct Base {
+    Complex<double> at, normal;
+    double heading;
   };
-  const auto skeleton_length = [&](double offset) {
-    const auto route = route_at(offset);
-    return dubins_shortest_path(route[0], route[1], radius).length() + dubins_shortest_path(route[1], route[2], radius).length();
-  };
-  const double wanted = (1 - kDetourShortfall) * target;
-  for (double side : {1.0, -1.0}) {
-    double lo = 0, hi = target;  // a detour of the target's size is longer than the target
-    if (skeleton_length(side * hi) < wanted) continue;
-    for (int k = 0; k < 50 && hi - lo > 1e-6 * rho; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (skeleton_length(side * mid) < wanted ? lo : hi) = mid;
-    }
-    const auto knots = route_knots(route_at(side * hi), radius);
-    if (!knots) continue;
-    const auto chain = fit_chain(*knots, kappa_max());
-    if (!chain) continue;
-    if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
+  std::vector<Base> bases;
+  const std::span<const PHQuintic<double>> path = c.segments();
+  const ChainArcLength along(path);
+  for (double f : kDetourAt) {
+    const auto k = along.locate(f * along.length());
+    const Complex<double> tangent = path[k.segment].unit_tangent(k.t);
+    bases.push_back({path[k.segment].point(k.t), {-tangent.im, tangent.re}, std::atan2(tangent.im, tangent.re)});
   }
+  const double dx = to.x - from.x, dy = to.y - from.y, chord = std::max(std::hypot(dx, dy), 1e-300);
+  bases.push_back({{0.5 * (from.x + to.x), 0.5 * (from.y + to.y)}, {-dy / chord, dx / chord}, std::atan2(dy, dx)});
+  const double wanted = (1 - kDetourShortfall) * target;
+  for (const Base& base : bases)
+    for (double side : {1.0, -1.0}) {
+      const auto route_at = [&](double offset) {
+        const Complex<double> via = base.at + (side * offset) * base.normal;
+        return std::vector<Pose>{from, {via.re, via.im, base.heading}, to};
+      };
+      const auto skeleton_length = [&](double offset) {
+        const auto route = route_at(offset);
+        return dubins_shortest_path(route[0], route[1], radius).length() + dubins_shortest_path(route[1], route[2], radius).length();
+      };
+      double lo = 0, hi = target;  // a detour of the target's size is longer than the target
+      if (skeleton_length(hi) < wanted) continue;
+      for (int k = 0; k < 50 && hi - lo > 1e-6 * rho; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (skeleton_length(mid) < wanted ? lo : hi) = mid;
+      }
+      const auto knots = route_knots(route_at(hi), radius);
+      if (!knots) continue;
+      const auto chain = fit_chain(*knots, kappa_max());
+      if (!chain) continue;
+      if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
+    }
   return std::nullopt;
 }
 

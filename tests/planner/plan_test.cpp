@@ -170,6 +170,8 @@ TEST(Planner, UavThatNoPathCanServeIsInfeasibleWithTheReason) {
   ASSERT_TRUE(r.reason);
   EXPECT_NE(r.reason->find("A:"), std::string::npos);
   EXPECT_NE(r.reason->find("clearance"), std::string::npos);
+  // A proven blockage (no route keeps the margin), naming the four walls that close it.
+  EXPECT_NE(r.reason->find("top, bottom, left, right close the way"), std::string::npos) << *r.reason;
   ASSERT_EQ(r.uavs.size(), 1u);
   EXPECT_EQ(r.uavs[0].status, "infeasible");
   EXPECT_FALSE(r.common_length);
@@ -259,6 +261,61 @@ TEST(Planner, ZoneAcrossTheLinePlansWithinTwoPercentOfAKnownChain) {
     EXPECT_TRUE(v.ok()) << "seed " << seed << ": " << (v.failures.empty() ? "" : v.failures[0]);
   }
   EXPECT_EQ(planted, 6);
+}
+
+UavSpec route_uav(const std::string& id, const Pose& from, const Pose& to) {
+  UavSpec u;
+  u.id = id;
+  u.start = from;
+  u.goal = to;
+  u.min_turn_radius = 3;
+  u.safety_margin = 0.5;
+  return u;
+}
+
+Zone box(double x0, double y0, double x1, double y1) { return PolygonZone{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}; }
+
+// The lowest and highest y of a path over the x range [x0, x1], sampled densely (a property of
+// the plan that the zones force: checked on samples, the path's safety is certified).
+std::pair<double, double> y_range_over(const std::vector<PHQuintic<double>>& path, double x0, double x1) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& s : path)
+    for (int k = 0; k <= 2000; ++k) {
+      const auto p = s.point(k / 2000.0);
+      if (p.re >= x0 && p.re <= x1) { lo = std::min(lo, p.im); hi = std::max(hi, p.im); }
+    }
+  return {lo, hi};
+}
+
+TEST(Planner, UavSlalomsBetweenTwoZones) {
+  // Two walls from far below and far above, overlapping the straight line by 3: a safe path goes
+  // over the first and under the second (going round a wall's far end is 60 longer).
+  Scenario s;
+  s.name = "slalom";
+  s.uavs.push_back(route_uav("A", {0, 0, 0}, {40, 0, 0}));
+  s.zones = {box(12, -30, 14, 3), box(26, -3, 28, 30)};
+  s.zone_ids = {"low", "high"};
+  const PlanReport r = plan_scenario(s, {PlanMode::optimal, {}});
+  expect_solved_and_verified(s, r);
+  EXPECT_GT(y_range_over(r.uavs[0].segments, 12, 14).first, 3.5);
+  EXPECT_LT(y_range_over(r.uavs[0].segments, 26, 28).second, -3.5);
+  EXPECT_LT(*r.common_length, 60);
+}
+
+TEST(Planner, FleetWhoseRoutesDifferOneAndAHalfFoldPlansAtTheLongerLength) {
+  // A flies 30 over open ground; B's straight line is cut by a wall it must go over (its route
+  // about 1.6 times A's chord): A is stretched to B's length, both certified, separation too.
+  Scenario s;
+  s.name = "unequal-routes";
+  s.separation = 1;
+  s.uavs.push_back(route_uav("A", {0, 0, 0}, {30, 0, 0}));
+  s.uavs.push_back(route_uav("B", {0, 40, 0}, {30, 40, 0}));
+  s.zones = {box(13, 10, 17, 56)};
+  s.zone_ids = {"wall"};
+  const PlanReport r = plan_scenario(s, {PlanMode::optimal, {}});
+  expect_solved_and_verified(s, r);
+  EXPECT_GE(*r.common_length, 1.5 * 30);
+  EXPECT_GT(y_range_over(r.uavs[1].segments, 13, 17).first, 56.5);
 }
 
 TEST(Trajectory, RowsFollowTheCurveFromStartPoseToGoalPose) {
