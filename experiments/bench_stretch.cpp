@@ -1,6 +1,6 @@
 // Stretching on its own (stretch_cases.h): lone UAVs solved to 1.05-3x their shortest length.
 // For each case the lone UAV is planned alone (its shortest length L0), then with a pacer of
-// length factor x L0; a case is solved when the plan is solved at the pacer's length (the lone
+// length about factor x L0 (planned alone first: its length is the one asked); a case is solved when the plan is solved at the pacer's length (the lone
 // UAV's exact length within 1e-12 of it, certified: the report is verified from start + preimage).
 // Reports the solved rate by factor band, with and without zones, and the time per case.
 // Usage: bench_stretch [CASES] (default 200) [ONLY] (one case, with the planner's progress).
@@ -31,8 +31,10 @@ int main(int argc, char** argv) {
       std::printf("case %d: the lone UAV is not solved alone: %s\n", i, alone.reason.value_or("").c_str());
       continue;
     }
-    const double target = c.factor * *alone.common_length;
-    const Scenario s = experiments::with_pacer(c, target);
+    const PlanReport pacer = plan_scenario(experiments::pacer_alone(c, c.factor * *alone.common_length), {});
+    if (pacer.status != "solved") continue;
+    const double target = *pacer.common_length;
+    const Scenario s = experiments::with_pacer(c, c.factor * *alone.common_length);
     const auto start = std::chrono::steady_clock::now();
     const PlanReport r = plan_scenario(s, options);
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -40,7 +42,7 @@ int main(int argc, char** argv) {
     const int band = c.factor < 1.5 ? 0 : (c.factor < 2.2 ? 1 : 2);
     ++band_asked[band];
     if (i % 2 == 1) ++zoned_asked;
-    bool ok = r.status == "solved" && r.common_length && std::abs(*r.common_length / target - 1) < 1e-6 &&
+    bool ok = r.status == "solved" && r.common_length && std::abs(*r.common_length / target - 1) < 1e-9 &&
               verify_report(s, r).ok();
     if (ok) {
       const double exact = round_to_nearest(chain_length(r.uavs[0].segments));

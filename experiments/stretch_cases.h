@@ -1,8 +1,8 @@
 // Stretching on its own (docs/planner.md, "Lengths"): a lone UAV (chord 3-20 rho, uniform
 // headings; with no zones, or with discs scattered beside the chord that leave room) that must
 // fly a given multiple (1.05-3) of its shortest length. The planner is asked through a pacer: a
-// second UAV far away flying straight, whose length D = factor x the lone UAV's shortest sets the
-// common length. Fixed seed; shared by bench_stretch and the planner's test.
+// second UAV far away, whose shortest length (about factor x the lone UAV's) sets the common
+// length. Fixed seed; bench_stretch and the planner's test.
 #pragma once
 
 #include "plan.h"
@@ -57,11 +57,21 @@ inline StretchCase stretch_case(unsigned seed, int index) {
   return c;
 }
 
-// The case with its pacer: far from the lone UAV's zones and paths, flying straight `length`.
+// The case with its pacer: far from the lone UAV's zones and paths, a gentle arc of about
+// `length` (a straight pacer would sit on the family's degenerate straight line); its planned
+// length alone is the length asked of the lone UAV.
 inline Scenario with_pacer(const StretchCase& c, double length) {
   Scenario s = c.scenario;
   const double far = 1e4;
-  s.uavs.push_back(stretch_uav("pacer", {0, far, 0}, {length, far, 0}, s.uavs[0].min_turn_radius, 0));
+  s.uavs.push_back(stretch_uav("pacer", {0, far, 0.1}, {0.995 * length, far, -0.1}, s.uavs[0].min_turn_radius, 0));
+  return s;
+}
+
+inline Scenario pacer_alone(const StretchCase& c, double length) {
+  Scenario s = with_pacer(c, length);
+  s.uavs.erase(s.uavs.begin());
+  s.zones.clear();
+  s.zone_ids.clear();
   return s;
 }
 

@@ -170,42 +170,43 @@ std::optional<ChainCandidate> solve_chain_length(const ChainCandidate& chain, do
   if (total_excess(chain, excess) > 0) return std::nullopt;
   const ChainCandidate near = refine_chain(chain, kappa_limit, radius, excess, target, {.min_step = 1e-4});
   if (std::abs(near.length - target) <= tolerance * target) return near;
-  // The last stretch along the one variable the length depends on most, by a safeguarded secant
-  // (Illinois) on its offset.
+  // The last stretch along one knot variable, by a safeguarded secant (Illinois) on its offset:
+  // the variables the length depends on most first, until one reaches the target at zero excess.
   const KnotVariables vars{near.knots.size(), radius};
   constexpr double kProbe = 1e-4;
-  std::size_t best_var = 0;
-  double best_slope = 0;
+  std::vector<std::pair<double, std::size_t>> slopes;  // (slope, variable)
   for (std::size_t v = 0; v < vars.count(); ++v) {
     if (!vars.movable(v)) continue;
     std::vector<Knot> knots = near.knots;
     vars.move(knots, v, kProbe);
     if (const auto probe = fit_chain(std::move(knots), kappa_limit, &near)) {
       const double slope = (probe->length - near.length) / kProbe;
-      if (std::abs(slope) > std::abs(best_slope)) { best_slope = slope; best_var = v; }
+      if (slope != 0 && std::isfinite(slope)) slopes.emplace_back(slope, v);
     }
   }
-  if (best_slope == 0) return std::nullopt;
-  const auto at = [&](double h) {
-    std::vector<Knot> knots = near.knots;
-    vars.move(knots, best_var, h);
-    return fit_chain(std::move(knots), kappa_limit, &near);
-  };
-  // A bracket: the step the slope predicts, widened until the length passes the target.
-  const double h_lo = 0, f_lo = near.length - target;
-  double h_hi = -f_lo / best_slope, f_hi = 0;
-  std::optional<ChainCandidate> hi;
-  for (int k = 0; k < 8; ++k, h_hi *= 2) {
-    hi = at(h_hi);
-    if (!hi) return std::nullopt;
-    f_hi = hi->length - target;
-    if ((f_hi < 0) != (f_lo < 0)) break;
+  std::stable_sort(slopes.begin(), slopes.end(), [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
+  const double f_lo = near.length - target;
+  for (const auto& [slope, variable] : slopes) {
+    const auto at = [&, variable = variable](double h) {
+      std::vector<Knot> knots = near.knots;
+      vars.move(knots, variable, h);
+      return fit_chain(std::move(knots), kappa_limit, &near);
+    };
+    // A bracket: the step the slope predicts, widened until the length passes the target.
+    double h_hi = -f_lo / slope, f_hi = 0;
+    std::optional<ChainCandidate> hi;
+    for (int k = 0; k < 8; ++k, h_hi *= 2) {
+      hi = at(h_hi);
+      if (!hi) break;
+      f_hi = hi->length - target;
+      if ((f_hi < 0) != (f_lo < 0)) break;
+    }
+    if (!hi || (f_hi < 0) == (f_lo < 0)) continue;
+    const auto solved = solve_by_secant(0.0, f_lo, h_hi, f_hi, tolerance * target, at,
+                                        [&](const ChainCandidate& c) { return c.length - target; });
+    if (solved && total_excess(*solved, excess) == 0) return solved;
   }
-  if ((f_hi < 0) == (f_lo < 0)) return std::nullopt;
-  const auto solved = solve_by_secant(h_lo, f_lo, h_hi, f_hi, tolerance * target, at,
-                                      [&](const ChainCandidate& c) { return c.length - target; });
-  if (!solved || total_excess(*solved, excess) > 0) return std::nullopt;
-  return solved;
+  return std::nullopt;
 }
 
 }  // namespace phplan

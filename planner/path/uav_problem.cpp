@@ -6,6 +6,7 @@
 #include "ph_chain.h"
 #include "plan.h"
 #include "route_search.h"
+#include "secant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,6 +46,17 @@ constexpr double kGoodChain = 1.1;
 constexpr double kDetourInflation = 1.05, kDetourShortfall = 0.02;
 // Where on the path a detour's via pose is pushed out from (fractions of its length).
 constexpr double kDetourAt[] = {0.5, 1.0 / 3, 2.0 / 3};
+// Wider turns: the skeleton's radius doubled at most this many times to pass the target.
+constexpr int kWidenings = 8;
+// The radius's steps when bracketing the chain's length on a wider skeleton.
+constexpr double kWidening = 1.02;
+constexpr int kWideningSteps = 20;
+
+double total_chain_excess(const ChainCandidate& chain, const SegmentExcess& excess) {
+  double e = 0;
+  for (const auto& s : chain.segments) e += excess(s);
+  return e;
+}
 
 std::optional<Candidate> candidate(double c0, double c5, int branch, const PHQuintic<double>& curve) {
   Candidate c{c0, c5, branch, curve, round_to_nearest(curve.convert<Rational>().arc_length()), nullptr};
@@ -267,12 +279,65 @@ std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double 
         const double mid = 0.5 * (lo + hi);
         (skeleton_length(mid) < wanted ? lo : hi) = mid;
       }
+      // Where the skeleton jumps past the target (a Dubins leg switching to a loop), the chain
+      // cannot shrink to it.
+      if (skeleton_length(hi) > target) continue;
       const auto knots = route_knots(route_at(hi), radius);
       if (!knots) continue;
       const auto chain = fit_chain(*knots, kappa_max());
       if (!chain) continue;
       if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
     }
+  // Wider turns: a Dubins word's skeleton length grows continuously with its radius (where the
+  // word exists); the radius bisected until it is nearly the target long, shortest words first.
+  std::vector<std::pair<double, DubinsWord>> words;
+  for (DubinsWord w : kDubinsWords)
+    if (const auto p = dubins_path(from, to, radius, w)) words.emplace_back(p->length(), w);
+  std::stable_sort(words.begin(), words.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [shortest, word] : words) {
+    if (shortest >= wanted) break;
+    const auto length_at = [&](double r) {
+      const auto p = dubins_path(from, to, r, word);
+      return p ? std::optional(p->length()) : std::nullopt;
+    };
+    double lo = radius, hi = radius;
+    std::optional<double> at_hi;
+    for (int k = 0; k < kWidenings && !(at_hi && *at_hi >= wanted); ++k) {
+      lo = hi;
+      hi *= 2;
+      at_hi = length_at(hi);
+      if (!at_hi) break;
+    }
+    if (!at_hi || *at_hi < wanted) continue;
+    bool exists = true;
+    for (int k = 0; k < 50 && hi - lo > 1e-6 * rho && exists; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      const auto l = length_at(mid);
+      exists = l.has_value();
+      if (exists) (*l < wanted ? lo : hi) = mid;
+    }
+    if (!exists || *length_at(hi) > target) continue;
+    const auto chain_at = [&](double r) -> std::optional<ChainCandidate> {
+      const auto knots = skeleton_knots(from, to, r, word);
+      return knots ? fit_chain(*knots, kappa_max()) : std::nullopt;
+    };
+    const auto chain = chain_at(hi);
+    if (!chain) continue;
+    // The chain on the skeleton, unrefined, follows it: its length is solved over the radius
+    // alone (a bracket by steps of kWidening), else the refinement brings it to the target.
+    if (chain->length < target) {
+      std::optional<ChainCandidate> longer;
+      double r_hi = hi;
+      for (int k = 0; k < kWideningSteps && !(longer && longer->length >= target); ++k) longer = chain_at(r_hi *= kWidening);
+      if (longer && longer->length >= target) {
+        const auto exact = solve_by_secant(hi, chain->length - target, r_hi, longer->length - target, kCommonLengthTolerance * target,
+                                           chain_at, [&](const ChainCandidate& c) { return c.length - target; });
+        if (exact && total_chain_excess(*exact, excess) == 0)
+          if (auto done = certified_chain(*exact)) return done;
+      }
+    }
+    if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
+  }
   return std::nullopt;
 }
 

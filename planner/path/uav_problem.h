@@ -69,9 +69,10 @@ class UavProblem {
   // (route_search.h), pulled taut, or the zones that close the way (indices into zones()).
   RouteSearch routes_around_zones() const;
   std::optional<Candidate> shortest_chain(ChainSearch search = ChainSearch::full) const;
-  // A certified-feasible chain of length `target` (kCommonLengthTolerance): `c`'s chain solved to
-  // it when `c` is a chain and that works, else a chain on a detour skeleton of about that
-  // length (docs/planner.md, "Chains", step 4).
+  // A certified-feasible chain of length `target` (kCommonLengthTolerance), by the stretching
+  // primitives in turn (docs/planner.md, "Lengths"): `c`'s chain solved to it when `c` is a
+  // chain; a detour through a via pose pushed out from `c`'s path; a Dubins skeleton with wider
+  // turns.
   std::optional<Candidate> chain_of_length(const Candidate& c, double target) const;
 
   // The report entry: certificates with their 1e-9 enclosures, end error, the Dubins length;

@@ -6,6 +6,7 @@ phplan_test(planner_verify_test verify_test.cpp LIBS phplan_planner)
 phplan_test(planner_plan_test plan_test.cpp LIBS phplan_planner)
 phplan_test(planner_route_search_test route_search_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_plan_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_include_directories(planner_plan_test PRIVATE ${CMAKE_SOURCE_DIR}/experiments)  # stretch_cases.h
 
 # The command line, end to end: exit codes 0 (claims hold), 1 (a claim fails), 2 (bad input).
 function(phplan_cli_test name code pattern)

@@ -9,6 +9,7 @@
 #include "measures.h"
 #include "ph_chain.h"
 #include "plan.h"
+#include "stretch_cases.h"
 #include "trajectory.h"
 #include "uav_problem.h"
 #include "verify.h"
@@ -316,6 +317,24 @@ TEST(Planner, FleetWhoseRoutesDifferOneAndAHalfFoldPlansAtTheLongerLength) {
   expect_solved_and_verified(s, r);
   EXPECT_GE(*r.common_length, 1.5 * 30);
   EXPECT_GT(y_range_over(r.uavs[1].segments, 13, 17).first, 56.5);
+}
+
+TEST(Planner, LoneUavsAreStretchedToTheLengthAPacerSets) {
+  // The first cases of bench_stretch's sequence (stretch_cases.h): open ground and discs beside
+  // the chord, 1.05-3x the UAV's shortest; solved at exactly the pacer's length, certified.
+  for (int i = 0; i < 3; ++i) {
+    const experiments::StretchCase c = experiments::stretch_case(20261217, i);
+    const PlanReport alone = plan_scenario(c.scenario, {});
+    ASSERT_EQ(alone.status, "solved") << i;
+    const double asked = c.factor * *alone.common_length;
+    const PlanReport pacer = plan_scenario(experiments::pacer_alone(c, asked), {});
+    ASSERT_EQ(pacer.status, "solved") << i;
+    const Scenario s = experiments::with_pacer(c, asked);
+    const PlanReport r = plan_scenario(s, {});
+    expect_solved_and_verified(s, r);
+    EXPECT_NEAR(*r.common_length, *pacer.common_length, 1e-12 * *pacer.common_length) << i;
+    EXPECT_GE(*r.common_length, 1.05 * *alone.common_length * (1 - 1e-3)) << i;
+  }
 }
 
 TEST(Trajectory, RowsFollowTheCurveFromStartPoseToGoalPose) {
