@@ -17,7 +17,7 @@ add_library(phplan_planner STATIC
   io/trajectory.cpp
   io/plan_output.cpp
   io/ed269_zones.cpp
-  route/via_route.cpp
+  route/route_search.cpp
   path/zone_index.cpp
   path/uav_problem.cpp
   path/path_search.cpp
