@@ -23,6 +23,7 @@ add_library(phplan_planner STATIC
   path/chain_path.cpp
   fleet/fleet_separation.cpp
   fleet/common_length.cpp
+  fleet/deconfliction.cpp
   fleet/optimal_planner.cpp
   fleet/paper_pipeline.cpp
   plan.cpp

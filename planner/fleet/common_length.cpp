@@ -1,5 +1,6 @@
 #include "common_length.h"
 
+#include "deconfliction.h"
 #include "measures.h"
 #include "ph_chain.h"
 #include "path_search.h"
@@ -44,56 +45,50 @@ double sampled_distance(const std::vector<Complex<double>>& a, const std::vector
 }
 
 struct SeparatedChoice {
-  std::vector<std::size_t> chosen;
-  // A pair whose chosen paths come closer than `required` at a sampled instant: a real
-  // conflict (up to the rounding of the samples), so not worth certifying.
-  std::optional<std::pair<int, int>> sampled_conflict;
+  std::vector<std::size_t> chosen;  // per UAV; empty when no conflict-free combination was found
+  std::size_t deconflicted = 0;     // pairs that needed it (their first choices conflict)
+  std::pair<int, int> hardest{-1, -1};  // without a combination: the pair that blocked most
 };
 
-// For each UAV, the alternative that keeps farthest (sampled) from its neighbours' choices,
-// a few sweeps over the fleet; neighbours are the UAVs whose alternatives' boxes come within
-// `required`.
+// One alternative per UAV such that every pair is certified apart (deconfliction.h): pairs
+// whose alternatives' boxes all stay `required` apart are never tested; a sampled distance
+// below `required` is a certain conflict (up to the rounding of the samples) and skips the
+// certificate; the samples also order the alternatives tried (roomiest first, where "enough
+// room is enough": beyond twice the requirement the caller's order stands).
 SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alternatives, double required) {
   const std::size_t n = alternatives.size();
-  std::vector<std::array<double, 4>> boxes(n);
-  std::vector<std::vector<std::vector<Complex<double>>>> samples(n);
+  std::vector<std::vector<std::array<double, 4>>> boxes(n);
+  std::vector<std::array<double, 4>> hulls(n);
   for (std::size_t i = 0; i < n; ++i) {
-    boxes[i] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    hulls[i] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
     for (const Candidate& c : alternatives[i]) {
       const auto b = path_box(c.segments());
-      boxes[i] = {std::min(boxes[i][0], b[0]), std::min(boxes[i][1], b[1]), std::max(boxes[i][2], b[2]),
-                  std::max(boxes[i][3], b[3])};
+      boxes[i].push_back(b);
+      hulls[i] = {std::min(hulls[i][0], b[0]), std::min(hulls[i][1], b[1]), std::max(hulls[i][2], b[2]),
+                  std::max(hulls[i][3], b[3])};
     }
   }
-  std::vector<std::vector<std::size_t>> neighbours(n);
-  for (const auto& [i, j] : close_pairs(boxes, required)) {
-    neighbours[i].push_back(j);
-    neighbours[j].push_back(i);
-  }
-  std::vector<std::size_t> chosen(n, 0);
-  for (std::size_t i = 0; i < n; ++i)
-    if (!neighbours[i].empty())
-      for (const Candidate& c : alternatives[i]) samples[i].push_back(sampled_positions(c.segments()));
-  for (int sweep = 0; sweep < 3; ++sweep)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (neighbours[i].empty()) continue;
-      double best = -1;
-      for (std::size_t a = 0; a < alternatives[i].size(); ++a) {
-        double worst = INFINITY;
-        for (std::size_t j : neighbours[i]) worst = std::min(worst, sampled_distance(samples[i][a], samples[j][chosen[j]]));
-        // Enough room is enough: prefer the earlier (shorter-search) alternative among those.
-        const double score = std::min(worst, 2 * required);
-        if (score > best) { best = score; chosen[i] = a; }
-      }
-    }
-  SeparatedChoice out{chosen, std::nullopt};
-  for (std::size_t i = 0; i < n && !out.sampled_conflict; ++i)
-    for (std::size_t j : neighbours[i])
-      if (sampled_distance(samples[i][chosen[i]], samples[j][chosen[j]]) < required * (1 - 1e-9)) {
-        out.sampled_conflict = std::make_pair(static_cast<int>(std::min(i, j)), static_cast<int>(std::max(i, j)));
-        break;
-      }
-  return out;
+  DeconflictionProblem problem;
+  problem.close_pairs = close_pairs(hulls, required);
+  std::vector<std::vector<std::vector<Complex<double>>>> samples(n);
+  for (const auto& [i, j] : problem.close_pairs)
+    for (const std::size_t k : {static_cast<std::size_t>(i), static_cast<std::size_t>(j)})
+      if (samples[k].empty())
+        for (const Candidate& c : alternatives[k]) samples[k].push_back(sampled_positions(c.segments()));
+  for (const auto& a : alternatives) problem.alternatives.push_back(a.size());
+  problem.room = [&](int i, std::size_t a, int j, std::size_t b) {
+    return std::min(sampled_distance(samples[i][a], samples[j][b]), 2 * required);
+  };
+  problem.separated = [&](int i, std::size_t a, int j, std::size_t b) {
+    const bool boxes_apart = close_pairs({boxes[i][a], boxes[j][b]}, required).empty();
+    if (boxes_apart) return true;
+    if (sampled_distance(samples[i][a], samples[j][b]) < required * (1 - 1e-9)) return false;
+    return certify_separation(alternatives[i][a].segments(), alternatives[j][b].segments(), required).certified;
+  };
+  const Deconfliction d = deconflict(problem);
+  // A failed search blames a pair it tested, and only close pairs are tested.
+  return {d.chosen.value_or(std::vector<std::size_t>{}), d.deconflicted.size(),
+          d.hardest.first >= 0 ? d.hardest : problem.close_pairs.front()};
 }
 
 }  // namespace
@@ -173,14 +168,13 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
       progress(options, std::string(mode) + ": length " + std::to_string(length) + ": no feasible path of this length for " + ids);
     if (!a.short_of.empty() || !(separation > 0)) return a;
     const SeparatedChoice choice = choose_separated(a.alternatives, separation);
-    a.chosen = choice.chosen;
-    if (choice.sampled_conflict) {
-      a.separation.failing = {*choice.sampled_conflict};
-    } else {
-      std::vector<std::span<const PHQuintic<double>>> paths;
-      for (std::size_t i = 0; i < n; ++i) paths.push_back(a.path(i).segments());
-      a.separation = check_separation(paths, separation);
-    }
+    a.deconflicted_pairs = choice.deconflicted;
+    if (!choice.chosen.empty()) a.chosen = choice.chosen;
+    // Without a combination the first choices are reported: their failing pairs and minimum.
+    std::vector<std::span<const PHQuintic<double>>> paths;
+    for (std::size_t i = 0; i < n; ++i) paths.push_back(a.path(i).segments());
+    a.separation = check_separation(paths, separation);
+    if (choice.chosen.empty() && a.separation.failing.empty()) a.separation.failing = {choice.hardest};
     if (!a.separation.failing.empty()) {
       const auto [p, q] = a.separation.failing.front();
       progress(options, std::string(mode) + ": length " + std::to_string(length) + ": separation " +

@@ -220,10 +220,14 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
     report.reason = problems[p].spec().id + "/" + problems[q].spec().id + ": separation " +
                     std::to_string(scenario.separation) + " not certified at any tried common length (up to " +
                     std::to_string(best.length) + ")";
+    if (best.separation.tightest && best.separation.tightest_pair == std::make_pair(p, q))
+      *report.reason += "; closest approach in [" + std::to_string(best.separation.tightest->lower) + ", " +
+                        std::to_string(best.separation.tightest->upper) + "]";
   } else {
     report.status = "solved";
     report.common_length = best.length;
   }
+  if (scenario.separation > 0 && best.short_of.empty()) report.deconflicted_pairs = static_cast<int>(best.deconflicted_pairs);
   finalize_status(report);
   return report;
 }

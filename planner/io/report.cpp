@@ -173,6 +173,7 @@ J report_json(const PlanReport& r) {
   for (const auto& u : r.uavs) uavs.push_back(uav_json<J>(u));
   j["uavs"] = std::move(uavs);
   if (r.separation) j["separation"] = separation_json<J>(*r.separation, r.separation_pair);
+  if (r.deconflicted_pairs) j["deconflicted_pairs"] = *r.deconflicted_pairs;
   J stages = J::array();
   for (const auto& s : r.stages) {
     J st = J::object();
@@ -383,7 +384,8 @@ nlohmann::ordered_json to_ordered_json(const UavReport& uav) { return uav_json<o
 PlanReport parse_report(const nlohmann::json& doc) {
   const std::string root;
   object(doc, root);
-  only_keys(doc, root, {"scenario", "mode", "status", "reason", "common_length", "uavs", "separation", "stages"});
+  only_keys(doc, root, {"scenario", "mode", "status", "reason", "common_length", "uavs", "separation",
+                        "deconflicted_pairs", "stages"});
   PlanReport r;
   if (const json* v = optional(doc, "scenario")) r.scenario = string(*v, "scenario");
   if (const json* v = optional(doc, "mode")) r.mode = string(*v, "mode");
@@ -396,6 +398,11 @@ PlanReport parse_report(const nlohmann::json& doc) {
   if (const json* v = optional(doc, "common_length")) r.common_length = real(*v, "common_length");
   r.uavs = parse_uavs(required(doc, root, "uavs"), "uavs");
   if (const json* v = optional(doc, "separation")) r.separation = parse_separation(*v, "separation", r.separation_pair);
+  if (const json* v = optional(doc, "deconflicted_pairs")) {
+    const long pairs = integer(*v, "deconflicted_pairs");
+    if (pairs < 0 || pairs > std::numeric_limits<int>::max()) fail("deconflicted_pairs", "expected a count >= 0");
+    r.deconflicted_pairs = static_cast<int>(pairs);
+  }
   if (const json* v = optional(doc, "stages")) {
     array(*v, "stages");
     for (std::size_t i = 0; i < v->size(); ++i) r.stages.push_back(parse_stage((*v)[i], element("stages", i)));

@@ -93,6 +93,9 @@ struct PlanReport {
   std::vector<UavReport> uavs;
   std::optional<SeparationCertificate> separation;
   std::optional<std::pair<std::string, std::string>> separation_pair;
+  // With separation required: the pairs whose first-choice paths conflicted, so that the
+  // planner chose other paths of the same length for them (docs/planner.md, "Deconfliction").
+  std::optional<int> deconflicted_pairs;
   std::vector<StageReport> stages;
 };
 

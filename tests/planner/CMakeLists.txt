@@ -4,6 +4,7 @@ target_compile_definitions(planner_scenario_test PRIVATE PHPLAN_SOURCE_DIR="${CM
 phplan_test(planner_report_test report_test.cpp LIBS phplan_planner)
 phplan_test(planner_verify_test verify_test.cpp LIBS phplan_planner)
 phplan_test(planner_plan_test plan_test.cpp LIBS phplan_planner)
+phplan_test(planner_deconfliction_test deconfliction_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_plan_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The command line, end to end: exit codes 0 (claims hold), 1 (a claim fails), 2 (bad input).
