@@ -239,11 +239,15 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
                     std::to_string(scenario.separation) + " not certified at any tried " +
                     (schedule.unit_equivalent() ? "common length" : "arrival time") + " (up to " +
                     std::to_string(best.arrival_time) + ")";
+    if (best.separation.tightest && best.separation.tightest_pair == std::make_pair(p, q))
+      *report.reason += "; closest approach in [" + std::to_string(best.separation.tightest->lower) + ", " +
+                        std::to_string(best.separation.tightest->upper) + "]";
   } else {
     report.status = "solved";
     report.arrival_time = best.arrival_time;
     if (schedule.equal_lengths()) report.common_length = best.lengths.front();
   }
+  if (scenario.separation > 0 && best.short_of.empty()) report.deconflicted_pairs = static_cast<int>(best.deconflicted_pairs);
   finalize_status(report);
   return report;
 }
