@@ -154,7 +154,19 @@ PYBIND11_MODULE(_phplan, m) {
         for (const UavSpec& u : s.uavs) ids.push_back(u.id);
         return ids;
       })
-      .def_property_readonly("zones", [](const Scenario& s) { return ZoneList{s.zones, s.zone_ids}; });
+      .def_property_readonly("zones", [](const Scenario& s) { return ZoneList{s.zones, s.zone_ids}; })
+      .def_property_readonly("speeds", [](const Scenario& s) {
+        std::vector<double> v;
+        for (const UavSpec& u : s.uavs) v.push_back(u.speed);
+        return v;
+      }, "Per UAV, its speed (1 unless the scenario gives one).")
+      .def_property_readonly("arrival_offsets", [](const Scenario& s) {
+        std::vector<double> v;
+        for (const UavSpec& u : s.uavs) v.push_back(u.arrival_offset);
+        return v;
+      })
+      .def_property_readonly("has_arrival_schedule", &Scenario::has_arrival_schedule,
+                             "Any speed or arrival_offset given: the report carries arrival_time and speeds.");
 
   m.def("read_text_file", &read_text_file, py::arg("path"), "A file's text; InputError naming it when unreadable.");
   m.def("default_scenario_json", [] { return std::string(default_scenario_json()); },

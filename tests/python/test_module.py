@@ -246,3 +246,31 @@ def test_default_scenario_and_version():
     scenario = phplan.default_scenario()
     assert phplan.scenario(scenario).uav_ids == ["UAV1", "UAV2"]
     assert phplan.__version__.count(".") == 2
+
+
+def test_arrival_schedule_fields_and_verify():
+    """A schedule (one UAV at speed 2, arriving 3 s after T): the report's length is speed x
+    arrival_time, checked here in exact rationals from the curve's preimage."""
+    doc = json.loads(GENTLE.read_text())
+    doc["uavs"][0]["speed"] = 2.0
+    doc["uavs"][0]["arrival_offset"] = 3.0
+    s = phplan.scenario(doc)
+    assert s.has_arrival_schedule and s.speeds == [2.0] and s.arrival_offsets == [3.0]
+    report = phplan.plan(doc)
+    assert report["status"] == "solved" and "common_length" in report  # one UAV: lengths are equal
+    uav = report["uavs"][0]
+    assert uav["speed"] == 2.0 and uav["arrival_time"] == report["arrival_time"] + 3.0
+    exact = exact_length(phplan.curves(report)[uav["id"]])
+    target = Fraction(uav["speed"]) * Fraction(uav["arrival_time"])
+    assert abs(exact - target) <= Fraction(1e-12) * target
+    assert phplan.verify(doc, report)["ok"]
+
+
+def test_verify_judges_an_unsafe_start(tmp_path):
+    """A start within the safety margin of a zone: planning refuses it, verify judges it."""
+    scenario = DATA / "near-zone-scenario.json"
+    with pytest.raises(phplan.InputError, match=r"uavs\[1\]\.start"):
+        phplan.plan(scenario)
+    verdict = phplan.verify(scenario, DATA / "near-zone-report-foreign.json")
+    assert not verdict["ok"]
+    assert [u["clearance"]["certified"] for u in verdict["uavs"]] == [True, False]

@@ -80,6 +80,7 @@ def test_summary_rows_match_reports(folder, sweep):
         assert (out / row["scenario"] / "scenario.json").read_bytes() == SCENARIOS[row["scenario"]].read_bytes()
         if report["status"] == "solved":
             assert float(row["common_length"]) == report["common_length"]
+            assert (float(row["arrival_time"]) if row["arrival_time"] else None) == report.get("arrival_time")
             assert float(row["max_length_over_dubins"]) == max(u["length_over_dubins"] for u in report["uavs"])
             verify = phplan("verify", out / row["scenario"] / "scenario.json", out / row["scenario"] / "report.json")
             assert verify.returncode == 0, verify.stdout
