@@ -1,6 +1,7 @@
 #include "route_search.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -150,8 +151,27 @@ double signed_distance_estimate(const Complex<double>& p, const Zone& zone) {
 RouteSearch search_routes(const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
                           double clearance, int count) {
   const double tested = clearance * (1 - kTangentSlack);
+  // Each zone's box grown by the clearance: a segment whose box misses it keeps the clearance.
+  std::vector<std::array<double, 4>> boxes;
+  for (const Zone& z : zones) {
+    std::array<double, 4> b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    const auto grow = [&](const P& p, double r) {
+      b = {std::min(b[0], p.re - r), std::min(b[1], p.im - r), std::max(b[2], p.re + r), std::max(b[3], p.im + r)};
+    };
+    if (const auto* d = std::get_if<DiscZone>(&z)) grow(d->center, d->radius + clearance);
+    else
+      for (const P& v : std::get<PolygonZone>(z).vertices) grow(v, clearance);
+    boxes.push_back(b);
+  }
   const auto clear_of_all = [&](const P& a, const P& b) {
-    return std::all_of(zones.begin(), zones.end(), [&](const Zone& z) { return keeps_clear(a, b, z, tested); });
+    for (std::size_t z = 0; z < zones.size(); ++z) {
+      const auto& box = boxes[z];
+      if (std::max(a.re, b.re) < box[0] || std::min(a.re, b.re) > box[2] || std::max(a.im, b.im) < box[1] ||
+          std::min(a.im, b.im) > box[3])
+        continue;
+      if (!keeps_clear(a, b, zones[z], tested)) return false;
+    }
+    return true;
   };
   std::vector<Node> nodes{{start, -1}, {goal, -1}};
   for (const Node& n : inflation_nodes(zones, clearance))
