@@ -52,6 +52,14 @@ constexpr int kWidenings = 8;
 constexpr double kWidening = 1.02;
 constexpr int kWideningSteps = 20;
 
+// The start, the route's corners as via poses, the goal.
+std::vector<Pose> route_poses(const Route& route, const Pose& from, const Pose& to) {
+  std::vector<Pose> poses{from};
+  for (const Pose& via : via_poses(route, {from.x, from.y}, {to.x, to.y})) poses.push_back(via);
+  poses.push_back(to);
+  return poses;
+}
+
 double total_chain_excess(const ChainCandidate& chain, const SegmentExcess& excess) {
   double e = 0;
   for (const auto& s : chain.segments) e += excess(s);
@@ -170,10 +178,7 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
     const RouteSearch found = routes_around_zones();
     if (!found.routes.empty() && !found.routes.front().corners.empty())
       for (const Route& r : found.routes) {
-        std::vector<Pose> poses{from};
-        for (const Pose& via : via_poses(r, {from.x, from.y}, {to.x, to.y})) poses.push_back(via);
-        poses.push_back(to);
-        routes.push_back(std::move(poses));
+        routes.push_back(route_poses(r, from, to));
         route_lengths.push_back(r.length);
       }
   }
@@ -337,6 +342,15 @@ std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double 
       }
     }
     if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
+  }
+  // The other route classes around the zones (longer ways round), each refined towards the
+  // target and solved to it.
+  for (const Route& r : routes_around_zones().routes) {
+    if (r.corners.empty() || r.length > target) continue;
+    const auto knots = route_knots(route_poses(r, from, to), radius);
+    const auto chain = knots ? fit_chain(*knots, kappa_max()) : std::nullopt;
+    if (chain)
+      if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
   }
   return std::nullopt;
 }

@@ -72,7 +72,7 @@ class UavProblem {
   // A certified-feasible chain of length `target` (kCommonLengthTolerance), by the stretching
   // primitives in turn (docs/planner.md, "Lengths"): `c`'s chain solved to it when `c` is a
   // chain; a detour through a via pose pushed out from `c`'s path; a Dubins skeleton with wider
-  // turns.
+  // turns; a chain on another route class around the zones.
   std::optional<Candidate> chain_of_length(const Candidate& c, double target) const;
 
   // The report entry: certificates with their 1e-9 enclosures, end error, the Dubins length;
