@@ -388,9 +388,9 @@ ClimbCertificate certify_climb(const SpatialPHQuintic<double>& curve, double max
   c.max_climb_deg = max_climb_deg;
   if (const auto cusp = cusp_parameter(curve)) {
     c.cusp = true;
-    c.lower = -90;
-    c.upper = 90;
-    c.lowest = c.highest = climb_angle(curve, *cusp == 0 ? 0.5 : 0.0) * 180 / std::numbers::pi;
+    // gamma is undefined at the cusp: the vacuous enclosure.
+    c.lower = c.highest = -90;
+    c.upper = c.lowest = 90;
     c.witness_t = *cusp;
     return c;
   }

@@ -29,7 +29,8 @@ struct ClimbCertificate {
   double max_descent_deg = 0, max_climb_deg = 0;
   std::optional<double> witness_t;  // on failure: gamma(witness_t) outside the limits, proven
   std::optional<std::string> witness_exact;  // as for CurvatureCertificate
-  bool cusp = false;       // the preimage vanishes on [0, 1]: gamma is undefined there
+  bool cusp = false;       // the preimage vanishes on [0, 1]: gamma is undefined there (the
+                           // enclosure is then the vacuous [-90, 90])
   long nodes = 0;
   bool exact_fallback = false;
   std::optional<int> segment;  // a chain's combined certificate (spatial_chain.h), as for curvature

@@ -48,6 +48,10 @@ Q hodograph_root(const V& d, double phi) {
 SpatialPHQuintic<double> spatial_hermite(const SpatialHermiteData& data, double phi0, double phi2) {
   check(data.p0, "p0");
   check(data.p5, "p5");
+  for (const auto& [d, name] : {std::pair{data.d0, "d0"}, std::pair{data.d5, "d5"}}) {
+    check(d, name);
+    if (!(norm2(d) > 0)) throw std::invalid_argument(std::string(name) + ": end derivative must not vanish");
+  }
   const Q a0 = hodograph_root(data.d0, phi0), a2 = hodograph_root(data.d5, phi2);
   const V alpha = alpha_of(data, a0, a2);
   // alpha = 0 leaves the middle root's direction free: any unit direction serves.

@@ -25,6 +25,7 @@ Quaternion<double> hodograph_root(const Vec3<double>& d, double phi);
 // alpha = 120 (p5 - p0) - 15 (d0 + d5) + 5 (A0 i A2* + A2 i A0*). Its arc length
 // L = (|d0| + |d5|) / 8 - Re(A0 A2*) / 12 + |alpha| / 120 depends on phi2 - phi0 only (a common
 // shift of both angles rotates A by e^{i c} on the right, which leaves r' unchanged).
+// Throws std::invalid_argument naming p0, p5, d0 or d5 when one is not finite or an end derivative vanishes.
 SpatialPHQuintic<double> spatial_hermite(const SpatialHermiteData& data, double phi0, double phi2);
 double spatial_hermite_length(const SpatialHermiteData& data, double phi0, double phi2);  // the closed form
 

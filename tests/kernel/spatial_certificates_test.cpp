@@ -77,7 +77,12 @@ TEST(SpatialCurvatureCertificate, CuspIsNeverCertified) {
   EXPECT_TRUE(k.cusp);
   ASSERT_TRUE(k.witness_t);
   EXPECT_EQ(*k.witness_t, 0.5);
-  EXPECT_FALSE(certify_climb(c, 45, 45).certified);
+  const ClimbCertificate climb = certify_climb(c, 45, 45);
+  EXPECT_FALSE(climb.certified);
+  EXPECT_TRUE(climb.cusp);
+  EXPECT_EQ(climb.lower, -90);
+  EXPECT_EQ(climb.upper, 90);
+  EXPECT_FALSE(decide_climb(c, 45, 45).holds);
 }
 
 TEST(ClimbCertificate, StraightLineEnclosesItsConstantAngle) {

@@ -63,6 +63,13 @@ TEST(SpatialHermite, InterpolatesTheDataAndHasTheClosedFormLength) {
     // A common shift of the two angles gives the same length; only their difference counts.
     EXPECT_LE(relative_gap(exact, spatial_hermite_length(d, phi0 + 0.8, phi2 + 0.8)), 1e-13);
   }
+  SpatialHermiteData zero_end{{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {0, 0, 0}};
+  try {
+    spatial_hermite(zero_end, 0, 0);
+    ADD_FAILURE() << "a vanishing end derivative must be rejected";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("d5:", 0), 0u) << e.what();
+  }
 }
 
 TEST(SpatialHermite, LengthVariesWithTheAngleDifferenceOnlyModerately) {
