@@ -15,6 +15,7 @@ add_subdirectory(oracle)
 add_subdirectory(fuzz)
 add_subdirectory(e2e)
 add_subdirectory(render)
+add_subdirectory(experiments)
 
 # pytest tests, run by the python3 the module is built for:
 # phplan_pytest(NAME FILE [VAR=VALUE...]) with PHPLAN_BIN and PHPLAN_SOURCE_DIR in the environment.
