@@ -15,3 +15,20 @@ add_executable(bench_chains bench_chains.cpp)
 target_link_libraries(bench_chains PRIVATE phplan_planner)
 add_executable(gen_cluttered gen_cluttered.cpp)
 target_link_libraries(gen_cluttered PRIVATE phplan_planner CLI11::CLI11)
+add_executable(bench_cluttered bench_cluttered.cpp)
+target_link_libraries(bench_cluttered PRIVATE phplan_planner)
+# phplan against OMPL: benchmark only (scripts/bench.sh installs libompl-dev); the build and the
+# tests never need OMPL.
+find_package(ompl QUIET)
+if(ompl_FOUND OR OMPL_FOUND)
+  add_executable(bench_vs_ompl bench_vs_ompl.cpp)
+  target_include_directories(bench_vs_ompl SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+  # Only libompl itself: Debian's omplConfig also lists Boost and ODE development libraries that
+  # libompl-dev does not install (libompl.so carries its own runtime dependencies).
+  list(GET OMPL_LIBRARIES 0 ompl_library)
+  target_link_libraries(bench_vs_ompl PRIVATE phplan_planner ${ompl_library})
+endif()
+add_executable(bench_city bench_city.cpp)
+target_link_libraries(bench_city PRIVATE phplan_planner)
+# GCC 12 reports a false -Wrestrict inside libstdc++'s std::string code (GCC bug 105329).
+target_compile_options(bench_city PRIVATE -Wno-restrict)
