@@ -95,9 +95,9 @@ SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alte
         .certified;
   };
   const Deconfliction d = deconflict(problem);
-  // A failed search blames a pair it tested, and only close pairs are tested.
-  return {d.chosen.value_or(std::vector<std::size_t>{}), d.deconflicted.size(),
-          d.hardest.first >= 0 ? d.hardest : problem.close_pairs.front()};
+  if (d.chosen) return {*d.chosen, d.deconflicted.size(), {-1, -1}};
+  // A failed search has failed some test, and only close pairs are tested: it blames one.
+  return {{}, d.deconflicted.size(), d.hardest};
 }
 
 }  // namespace

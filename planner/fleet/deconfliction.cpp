@@ -35,6 +35,7 @@ class Search {
       if (!assign(component, 0)) {
         all_found = false;
         all_exhausted = !blocked_;
+        failed_ = component.front();
       }
     }
     Deconfliction out;
@@ -46,7 +47,12 @@ class Search {
       out.exhausted = all_exhausted;
       const auto hardest = std::max_element(blame_.begin(), blame_.end(),
                                             [](const auto& a, const auto& b) { return a.second < b.second; });
-      if (hardest != blame_.end()) out.hardest = hardest->first;
+      if (hardest != blame_.end()) {
+        out.hardest = hardest->first;
+      } else {  // the budget ran out before any test failed: a close pair of the component
+        const int j = neighbours_[failed_].front();
+        out.hardest = {std::min(failed_, j), std::max(failed_, j)};
+      }
     }
     return out;
   }
@@ -156,6 +162,7 @@ class Search {
   std::map<std::pair<int, int>, long> blame_;
   long tests_ = 0;
   bool blocked_ = false;  // the budget ran out in the current component
+  int failed_ = -1;       // the least UAV of the component the search failed in
 };
 
 }  // namespace

@@ -35,7 +35,7 @@ struct Deconfliction {
   // Close pairs for which some combination tried was in conflict: the pairs that needed
   // deconfliction (their first choices alone would not have done).
   std::vector<std::pair<int, int>> deconflicted;
-  // When none was found: the pair that blocked the search most often.
+  // When none was found: the pair that blocked the search most often (a close pair).
   std::pair<int, int> hardest{-1, -1};
 };
 

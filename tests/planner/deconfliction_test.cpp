@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <map>
 #include <random>
 #include <set>
@@ -147,6 +149,11 @@ TEST(Deconfliction, BudgetExhaustionIsNotAProof) {
   EXPECT_FALSE(d.chosen);
   EXPECT_FALSE(d.exhausted);
   EXPECT_LE(d.pair_tests, 3);
+  // Even with no test allowed, the blamed pair is a close pair.
+  p.budget = 0;
+  const Deconfliction none = deconflict(p);
+  EXPECT_FALSE(none.chosen);
+  EXPECT_NE(std::find(t.close.begin(), t.close.end(), none.hardest), t.close.end());
 }
 
 TEST(Deconfliction, Deterministic) {
