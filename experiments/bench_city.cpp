@@ -1,17 +1,17 @@
 // The city (issue 13, §3): 32 UAVs crossing a 400 x 400 square west to east, one lane each, among
 // M zones (discs and convex polygons of extent 1-5 units, centres uniform in the square: a
 // Poisson scatter of M points; the M = 200 zones are the first 200 of the M = 2000 ones). Each
-// UAV is planned alone (planner/plan.h, optimal mode) at every M: its status and time, the
+// UAV is planned alone (planner/plan.h, optimal mode) at every M: its status and CPU time, the
 // median time per UAV at each M and the log-log slope of that median in M (target <= 0.5);
 // with --fleet the whole fleet (separation 1) is planned at the largest M too. Every solved plan
 // is re-verified (planner/verify).
 //
 //   bench_city [--uavs N] [--fleet] [M...]     (defaults: 32 UAVs, M = 200 2000)
+#include "cpu_time.h"
 #include "plan.h"
 #include "verify.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -118,9 +118,9 @@ int main(int argc, char** argv) {
       Scenario alone = s;
       alone.uavs = {u};
       alone.separation = 0;
-      const auto start = std::chrono::steady_clock::now();
+      const double start = bench::cpu_seconds();
       const PlanReport plan = plan_scenario(alone, {});
-      seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      seconds.push_back(bench::cpu_seconds() - start);
       bool ok = plan.status == "solved";
       if (ok && !verify_report(alone, plan).ok()) ok = false, ++unsound;
       solved += ok;
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
     solved_counts.push_back(solved);
     std::printf("M = %d: %d / %d UAVs solved alone, median %.2f s per UAV, %d unsound\n\n", m, solved, uavs, medians.back(), unsound);
   }
-  std::printf("| city, %d UAVs alone, 400 x 400 | zones M | solved | time per UAV (median) |\n|---|---|---|---|\n", uavs);
+  std::printf("| city, %d UAVs alone, 400 x 400 | zones M | solved | CPU time per UAV (median) |\n|---|---|---|---|\n", uavs);
   for (std::size_t k = 0; k < counts.size(); ++k)
     std::printf("| | %d | %d / %d | %.2f s |\n", counts[k], solved_counts[k], uavs, medians[k]);
   if (counts.size() > 1) {
@@ -141,9 +141,9 @@ int main(int argc, char** argv) {
   }
   if (fleet) {
     const Scenario s = city(uavs, all_zones, counts.back());
-    const auto start = std::chrono::steady_clock::now();
+    const double start = bench::cpu_seconds();
     const PlanReport plan = plan_scenario(s, {});
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = bench::cpu_seconds() - start;
     const bool ok = plan.status == "solved" && verify_report(s, plan).ok();
     const std::string outcome = ok ? "solved and verified" : "not solved: " + plan.reason.value_or("did not verify");
     std::printf("fleet of %d UAVs, M = %d: %s in %.1f s\n", uavs, counts.back(), outcome.c_str(), seconds);

@@ -1,15 +1,15 @@
 // The planner on cluttered fleets (cluttered_fleet.h, seeds SEED..SEED+N-1): the fraction solved,
-// the common length over the known solution's (median, p90, max) and the planning time per
+// the common length over the known solution's (median, p90, max) and the planning CPU time per
 // fleet and per UAV; every solved plan is re-verified (planner/verify), and a plan that does not
 // verify is counted unsound. Targets (issue 13): >= 98 % solved, median ratio <= 1.05, none unsound.
 //
 //   bench_cluttered [N] [SEED]     (defaults 100, 1)
 #include "cluttered_fleet.h"
+#include "cpu_time.h"
 #include "plan.h"
 #include "verify.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -36,9 +36,9 @@ int main(int argc, char** argv) {
   std::map<std::string, int> failures;  // the first words of the infeasible reasons
   for (int k = 0; k < count; ++k) {
     const bench::ClutteredCase c = bench::cluttered_fleet(seed + static_cast<unsigned>(k));
-    const auto start = std::chrono::steady_clock::now();
+    const double start = bench::cpu_seconds();
     const PlanReport plan = plan_scenario(c.scenario, {});
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = bench::cpu_seconds() - start;
     const std::size_t n = c.scenario.uavs.size();
     uavs += static_cast<int>(n);
     seconds_per_uav.push_back(seconds / static_cast<double>(n));
@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
     std::printf("%s: %zu UAVs, %zu zones, %.2f s: %s\n", c.scenario.name.c_str(), n, c.scenario.zones.size(), seconds, outcome.c_str());
     std::fflush(stdout);
   }
-  std::printf("\n| cluttered fleets | solved | L / L_known median | p90 | max | unsound | time per UAV median | p90 |\n");
+  std::printf("\n| cluttered fleets | solved | L / L_known median | p90 | max | unsound | CPU time per UAV median | p90 |\n");
   std::printf("|---|---|---|---|---|---|---|---|\n");
   std::printf("| %d fleets, %d UAVs (seeds %u-%u) | %.1f %% | %.4f | %.4f | %.4f | %d | %.2f s | %.2f s |\n", count, uavs, seed,
               seed + static_cast<unsigned>(count) - 1, 100.0 * solved / count, quantile(ratios, 0.5), quantile(ratios, 0.9),

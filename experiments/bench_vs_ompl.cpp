@@ -9,10 +9,13 @@
 // a fixed 2e-6 tolerance, and an abort then costs that run only, counted as a crash); motions
 // are checked by Dubins arc length (its DiscreteMotionValidator steps by straight-line
 // distance); no PathSimplifier (it can check a shortcut in reverse, another curve for a
-// forward-only car). OMPL's random seed is fixed per run.
+// forward-only car). OMPL's random seed is fixed per run. Budgets and times are CPU seconds of
+// the planning process (OMPL's child, phplan's own), so a machine shared with other work gives
+// both what the numbers say.
 //
 //   bench_vs_ompl [CASES] [SEED] [SECONDS]     (defaults 10 cases from seed 1, 2 s)
 #include "cluttered_fleet.h"
+#include "cpu_time.h"
 #include "plan.h"
 #include "verify.h"
 
@@ -29,7 +32,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,6 +41,7 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using namespace phplan;
+using bench::cpu_seconds;
 
 namespace {
 
@@ -138,13 +141,12 @@ OmplResult ompl_plan(const UavSpec& u, const std::vector<Zone>& zones, bool bit_
   if (bit_star) ss.setPlanner(std::make_shared<og::BITstar>(si));
   else ss.setPlanner(std::make_shared<og::RRTstar>(si));
   OmplResult out;
-  const auto start = std::chrono::steady_clock::now();
+  const double start = cpu_seconds();
   ss.getProblemDefinition()->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost&) {
-        if (std::isnan(out.first_seconds))
-          out.first_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (std::isnan(out.first_seconds)) out.first_seconds = cpu_seconds() - start;
       });
-  const ob::PlannerStatus status = ss.solve(seconds);
+  const ob::PlannerStatus status = ss.solve(ob::PlannerTerminationCondition([&] { return cpu_seconds() - start >= seconds; }));
   if (status == ob::PlannerStatus::EXACT_SOLUTION) {
     auto& path = ss.getSolutionPath();
     // Re-check the whole path at 0.01 rho (the validator's rule) before counting it.
@@ -153,7 +155,7 @@ OmplResult ompl_plan(const UavSpec& u, const std::vector<Zone>& zones, bool bit_
     if (ok) {
       out.status = 1;
       out.length = path.length();
-      if (std::isnan(out.first_seconds)) out.first_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (std::isnan(out.first_seconds)) out.first_seconds = cpu_seconds() - start;
     }
   }
   return out;
@@ -206,9 +208,9 @@ int main(int argc, char** argv) {
       Scenario alone = c.scenario;
       alone.uavs = {u};
       alone.separation = 0;
-      const auto start = std::chrono::steady_clock::now();
+      const double start = cpu_seconds();
       const PlanReport plan = plan_scenario(alone, {});
-      const double plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double plan_seconds = cpu_seconds() - start;
       phplan_seconds.push_back(plan_seconds);
       bool solved = plan.status == "solved";
       if (solved && !verify_report(alone, plan).ok()) {
@@ -232,7 +234,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  std::printf("\n| %d UAVs alone (%d cluttered fleets, seeds %u-%u), OMPL %g s each | solved | length / BIT*'s median | p90 | time per UAV median |\n",
+  std::printf("\n| %d UAVs alone (%d cluttered fleets, seeds %u-%u), OMPL %g CPU s each | solved | length / BIT*'s median | p90 | CPU time per UAV median |\n",
               uavs, cases, seed, seed + static_cast<unsigned>(cases) - 1, seconds);
   std::printf("|---|---|---|---|---|\n");
   std::printf("| phplan (certified) | %d / %d | %.4f | %.4f | %.3f s |\n", phplan_solved, uavs, quantile(over_bit, 0.5),
