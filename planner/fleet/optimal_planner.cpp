@@ -239,9 +239,12 @@ PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>&
                     std::to_string(scenario.separation) + " not certified at any tried " +
                     (schedule.unit_equivalent() ? "common length" : "arrival time") + " (up to " +
                     std::to_string(best.arrival_time) + ")";
-    if (best.separation.tightest && best.separation.tightest_pair == std::make_pair(p, q))
-      *report.reason += "; closest approach in [" + std::to_string(best.separation.tightest->lower) + ", " +
-                        std::to_string(best.separation.tightest->upper) + "]";
+    // The pair's closest approach on the paths reported, enclosed (the fleet check only decided it).
+    const SeparationCertificate closest =
+        certify_separation(best.path(p).segments(), best.path(q).segments(), scenario.separation, 1e-9,
+                           SeparationSpeeds{schedule.speeds[p], schedule.speeds[q]});
+    *report.reason += "; closest approach in [" + std::to_string(closest.lower) + ", " + std::to_string(closest.upper) + "]" +
+                      (closest.witness_time ? ", below the separation at time " + std::to_string(*closest.witness_time) : std::string());
   } else {
     report.status = "solved";
     report.arrival_time = best.arrival_time;

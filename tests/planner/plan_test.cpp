@@ -19,7 +19,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
+#include <regex>
 #include <sstream>
 
 namespace phplan {
@@ -335,6 +337,46 @@ TEST(Planner, LoneUavsAreStretchedToTheLengthAPacerSets) {
     EXPECT_NEAR(*r.common_length, *pacer.common_length, 1e-12 * *pacer.common_length) << i;
     EXPECT_GE(*r.common_length, 1.05 * *alone.common_length * (1 - 1e-3)) << i;
   }
+}
+
+// Three UAVs on a circle flying through its centre to the far side at one speed: every shape
+// the planner tries meets at the centre at one instant, so no combination of alternatives is
+// conflict-free. The plan is infeasible, naming a pair and its closest approach, and that pair's
+// reported paths are refuted by the certificate itself.
+TEST(Planner, ConvergingFleetThatCannotBeDeconflictedNamesThePairAndItsClosestApproach) {
+  Scenario s;
+  s.name = "converge";
+  s.separation = 2;
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2 * std::numbers::pi * i / 3;
+    UavSpec u;
+    u.id = "U" + std::to_string(i);
+    u.start = {15 * std::cos(a), 15 * std::sin(a), std::remainder(a + std::numbers::pi, 2 * std::numbers::pi)};
+    u.goal = {-u.start.x, -u.start.y, u.start.heading};
+    u.min_turn_radius = 3;
+    s.uavs.push_back(u);
+  }
+  const PlanReport r = plan_scenario(s, {});
+  ASSERT_EQ(r.status, "infeasible");
+  ASSERT_TRUE(r.reason);
+  std::smatch m;
+  const std::string reason = *r.reason;
+  ASSERT_TRUE(std::regex_search(reason, m, std::regex(R"((U\d)/(U\d): separation 2\.000000 not certified .*closest approach in \[([0-9.]+), ([0-9.]+)\])")))
+      << reason;
+  const double lower = std::stod(m[3]), upper = std::stod(m[4]);
+  EXPECT_LE(lower, upper);
+  EXPECT_LT(upper, 2.0);
+  const auto path = [&](const std::string& id) {
+    for (const UavReport& u : r.uavs)
+      if (u.id == id) return std::span<const PHQuintic<double>>(u.segments);
+    throw std::runtime_error("no " + id);
+  };
+  const SeparationCertificate refuted = certify_separation(path(m[1]), path(m[2]), 2.0);
+  EXPECT_FALSE(refuted.certified);
+  EXPECT_TRUE(refuted.witness_time);
+  EXPECT_LE(refuted.lower, upper + 1e-6);
+  // Every UAV still flies a path of the last length tried, certified on its own.
+  for (const UavReport& u : r.uavs) EXPECT_TRUE(u.curvature->certified && u.clearance->certified) << u.id;
 }
 
 TEST(Trajectory, RowsFollowTheCurveFromStartPoseToGoalPose) {
