@@ -23,7 +23,9 @@
 
 #include "certificates.h"
 #include "ph_quintic.h"
-#include "scenario.h"  // InputError
+#include "scenario.h"
+#include "spatial_certificates.h"
+#include "spatial_ph_quintic.h"  // InputError
 
 #include <nlohmann/json.hpp>
 
@@ -56,6 +58,7 @@ struct SegmentReport {
   std::optional<CurvatureCertificate> curvature;
   std::optional<ClearanceCertificate> clearance;
   std::optional<std::string> nearest_zone_id;
+  std::optional<ClimbCertificate> climb;  // spatial paths
 };
 
 struct UavReport {
@@ -66,6 +69,10 @@ struct UavReport {
   // The path: PH quintics flown in order, each exactly its start + preimage (never empty; one
   // segment is the single-quintic form with `preimage`, more are written as `segments`).
   std::vector<PHQuintic<double>> segments;
+  // A spatial path (report.md, "Spatial paths"): its spatial quintics, and then `segments` is
+  // empty. Exactly one of the two is non-empty in a UAV read from or written to a report.
+  std::vector<SpatialPHQuintic<double>> spatial_segments;
+  std::optional<ClimbCertificate> climb;  // spatial: the flight-path angle's range, combined
   // Over the whole path (ph_chain.h: the segments' certificates combined).
   std::optional<CurvatureCertificate> curvature;
   std::optional<ClearanceCertificate> clearance;

@@ -610,6 +610,7 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
     ZoneList zones = parse_zones(*zs);
     sc.zones = std::move(zones.zones);
     sc.zone_ids = std::move(zones.ids);
+    sc.zone_altitudes.assign(sc.zones.size(), AltitudeRange{});
   }
   // The paper's d_s > rho is about passing zones; without any it says nothing.
   if (!sc.zones.empty())
@@ -624,6 +625,14 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
   if (const json* s = optional(doc, "separation")) sc.separation = non_negative(*s, "separation");
   if (ends == UnsafeEnds::reject) require_safe_ends(sc);
   return sc;
+}
+
+std::vector<Prism> Scenario::prisms() const {
+  std::vector<Prism> out;
+  out.reserve(zones.size());
+  for (std::size_t j = 0; j < zones.size(); ++j)
+    out.push_back({zones[j], j < zone_altitudes.size() ? zone_altitudes[j] : AltitudeRange{}});
+  return out;
 }
 
 bool Scenario::speeds_given() const {

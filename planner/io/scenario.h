@@ -3,6 +3,7 @@
 #pragma once
 
 #include "hermite.h"
+#include "prism.h"
 #include "zone.h"
 
 #include <nlohmann/json.hpp>
@@ -48,6 +49,10 @@ struct UavSpec {
   double arrival_offset = 0;         // >= 0: arrives this long after the fleet's arrival time T
   bool speed_given = false;          // `speed` came from the file (the UAV's or defaults.speed)
   bool arrival_offset_given = false;
+  // Spatial scenarios (scenario.md, "Spatial (3D) scenarios"); in a planar one z = 0, level ends.
+  double start_z = 0, goal_z = 0;
+  double start_climb_deg = 0, goal_climb_deg = 0;  // flight-path angles at the ends, as given
+  double max_climb_deg = 15, max_descent_deg = 15; // bounds on gamma(t), in (0, 90)
 };
 
 struct Scenario {
@@ -55,6 +60,12 @@ struct Scenario {
   std::vector<UavSpec> uavs;
   std::vector<Zone> zones;
   std::vector<std::string> zone_ids;  // zone_ids[j] names zones[j]
+  // Spatial: every pose has z, and zone_altitudes[j] is zones[j]'s floor and ceiling (same size
+  // as zones; unbounded where the file gives neither). Planar: false and all unbounded. A
+  // scenario built in code may leave zone_altitudes empty: every zone is then unbounded.
+  bool spatial = false;
+  std::vector<AltitudeRange> zone_altitudes;
+  std::vector<Prism> prisms() const;  // zones with their altitude ranges
   double separation = 0;              // 0: not required
   std::vector<std::string> warnings;  // accepted but questionable input (e.g. d_s <= rho)
   // Any UAV's speed or arrival_offset given: the plan has an arrival schedule (its report
