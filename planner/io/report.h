@@ -58,7 +58,7 @@ struct SegmentReport {
   std::optional<CurvatureCertificate> curvature;
   std::optional<ClearanceCertificate> clearance;
   std::optional<std::string> nearest_zone_id;
-  std::optional<ClimbCertificate> climb;  // spatial paths
+  std::optional<ClimbCertificate> climb = std::nullopt;  // spatial paths (explicit: planar code leaves it out)
 };
 
 struct UavReport {
