@@ -155,7 +155,7 @@ PYBIND11_MODULE(_phplan, m) {
         for (const UavSpec& u : s.uavs) ids.push_back(u.id);
         return ids;
       })
-      .def_property_readonly("zones", [](const Scenario& s) { return ZoneList{s.zones, s.zone_ids}; })
+      .def_property_readonly("zones", [](const Scenario& s) { return ZoneList{s.zones, s.zone_ids, s.zone_altitudes}; })
       .def_property_readonly("speeds", [](const Scenario& s) {
         std::vector<double> v;
         for (const UavSpec& u : s.uavs) v.push_back(u.speed);

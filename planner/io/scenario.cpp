@@ -292,15 +292,28 @@ double radians_from_degrees(double deg) {
   return r / 180.0 * std::numbers::pi;  // exact for 0, +-90, 180, +-45, ...
 }
 
-Pose parse_pose(const json& j, const std::string& path, double& heading_deg) {
+// A start or goal: the planar pose, and in a spatial scenario its altitude and flight-path angle.
+struct PoseInput {
+  Pose pose;
+  double heading_deg = 0;
+  std::optional<double> z;
+  double climb_deg = 0;
+};
+
+PoseInput parse_pose(const json& j, const std::string& path) {
   object(j, path);
-  only_keys(j, path, {"x", "y", "heading_deg"});
-  Pose p;
-  p.x = finite_number(required(j, path, "x"), member(path, "x"));
-  p.y = finite_number(required(j, path, "y"), member(path, "y"));
-  heading_deg = finite_number(required(j, path, "heading_deg"), member(path, "heading_deg"));
-  p.heading = radians_from_degrees(heading_deg);
-  return p;
+  only_keys(j, path, {"x", "y", "z", "heading_deg", "climb_deg"});
+  PoseInput in;
+  in.pose.x = finite_number(required(j, path, "x"), member(path, "x"));
+  in.pose.y = finite_number(required(j, path, "y"), member(path, "y"));
+  in.heading_deg = finite_number(required(j, path, "heading_deg"), member(path, "heading_deg"));
+  in.pose.heading = radians_from_degrees(in.heading_deg);
+  if (const json* z = optional(j, "z")) in.z = finite_number(*z, member(path, "z"));
+  if (const json* c = optional(j, "climb_deg")) {
+    if (!in.z) fail(member(path, "climb_deg"), "a flight-path angle needs an altitude: give \"z\" too");
+    in.climb_deg = finite_number(*c, member(path, "climb_deg"));
+  }
+  return in;
 }
 
 double positive(const json& j, const std::string& path) {
@@ -312,6 +325,12 @@ double non_negative(const json& j, const std::string& path) {
   const double v = finite_number(j, path);
   if (!(v >= 0)) fail(path, "must be >= 0 (got " + num(v) + ")");
   return v == 0 ? 0.0 : v;  // -0 would print as "-0.0" in messages and reports
+}
+// A flight-path angle bound (max_climb_deg, max_descent_deg): degrees in the open (0, 90).
+double angle_bound(const json& j, const std::string& path) {
+  const double v = finite_number(j, path);
+  if (!(v > 0 && v < 90)) fail(path, "must be in (0, 90) degrees (got " + num(v) + ")");
+  return v;
 }
 
 std::string id_of(const json& j, const std::string& path) {
@@ -457,37 +476,44 @@ bool box_beyond(const Complex<double>& p, const Complex<double>& lo, const Compl
   return lo.re - p.re > margin || p.re - hi.re > margin || lo.im - p.im > margin || p.im - hi.im > margin;
 }
 
-std::optional<Encroachment> encroachment(const Complex<double>& p, const DiscZone& disc, double margin) {
-  const Rational d2 = norm2(convert<Rational>(p) - convert<Rational>(disc.center));
-  const Rational radius(disc.radius), reach = radius + Rational(margin);
+// Where a point lies against a zone's footprint (its horizontal projection against the planar
+// zone). Outside, the horizontal distance is sqrt(q) - r: for a disc q is the squared distance to
+// the centre and r the radius, for a polygon q the squared distance to the nearest edge and r = 0;
+// q is absent when the point is certainly farther than the margin.
+struct Horizontal {
+  enum class Side { interior, boundary, outside } side;
+  std::optional<Rational> q;
+  double r = 0;
+};
+Horizontal on_side(Horizontal::Side side) { return {side, std::nullopt, 0.0}; }
+
+Horizontal horizontal(const Complex<double>& p, const DiscZone& disc, double /*margin*/) {
+  Rational d2 = norm2(convert<Rational>(p) - convert<Rational>(disc.center));
+  const Rational radius(disc.radius);
   const int side = cmp(d2, radius * radius);
-  if (side < 0) return Encroachment{Encroachment::Kind::inside};
-  if (side == 0) return margin > 0 ? std::optional(Encroachment{Encroachment::Kind::on_boundary}) : std::nullopt;
-  if (d2 < reach * reach)
-    return Encroachment{Encroachment::Kind::closer, distance_beyond_radius_down(d2, disc.radius)};
-  return std::nullopt;
+  if (side < 0) return on_side(Horizontal::Side::interior);
+  if (side == 0) return on_side(Horizontal::Side::boundary);
+  return {Horizontal::Side::outside, std::move(d2), disc.radius};
 }
 
-std::optional<Encroachment> encroachment(const Complex<double>& p, const PolygonZone& zone, double margin) {
+Horizontal horizontal(const Complex<double>& p, const PolygonZone& zone, double margin) {
   const auto& v = zone.vertices;
   Complex<double> lo = v[0], hi = v[0];
   for (const auto& q : v) {
     lo = {std::min(lo.re, q.re), std::min(lo.im, q.im)};
     hi = {std::max(hi.re, q.re), std::max(hi.im, q.im)};
   }
-  if (box_beyond(p, lo, hi, margin)) return std::nullopt;
+  if (box_beyond(p, lo, hi, margin)) return on_side(Horizontal::Side::outside);
 
   std::vector<Point> pts;
   for (const auto& q : v) pts.emplace_back(q.re, q.im);
   switch (CGAL::bounded_side_2(pts.begin(), pts.end(), Point(p.re, p.im), K())) {
-    case CGAL::ON_BOUNDED_SIDE: return Encroachment{Encroachment::Kind::inside};
-    case CGAL::ON_BOUNDARY:
-      return margin > 0 ? std::optional(Encroachment{Encroachment::Kind::on_boundary}) : std::nullopt;
+    case CGAL::ON_BOUNDED_SIDE: return on_side(Horizontal::Side::interior);
+    case CGAL::ON_BOUNDARY: return on_side(Horizontal::Side::boundary);
     case CGAL::ON_UNBOUNDED_SIDE: break;
   }
-  const Rational margin2 = Rational(margin) * Rational(margin);
   const Complex<Rational> exact_p = convert<Rational>(p);
-  std::optional<Rational> nearest2;  // the least squared distance below margin2 over the edges
+  std::optional<Rational> nearest2;  // over the edges that may be within the margin
   for (std::size_t k = 0; k < v.size(); ++k) {
     const Complex<double>& a = v[k];
     const Complex<double>& b = v[(k + 1) % v.size()];
@@ -495,10 +521,60 @@ std::optional<Encroachment> encroachment(const Complex<double>& p, const Polygon
     const Complex<double> edge_hi{std::max(a.re, b.re), std::max(a.im, b.im)};
     if (box_beyond(p, edge_lo, edge_hi, margin)) continue;
     Rational d2 = squared_distance_to_segment(exact_p, convert<Rational>(a), convert<Rational>(b));
-    if (d2 < margin2 && (!nearest2 || d2 < *nearest2)) nearest2 = std::move(d2);
+    if (!nearest2 || d2 < *nearest2) nearest2 = std::move(d2);
   }
-  if (!nearest2) return std::nullopt;
-  return Encroachment{Encroachment::Kind::closer, sqrt_down(*nearest2)};
+  return {Horizontal::Side::outside, std::move(nearest2), 0.0};
+}
+
+// (sqrt(q) - r)^2 < bound2, for sqrt(q) > r >= 0 and bound2 > 0, decided exactly: sqrt(q) < r +
+// sqrt(bound2) iff q - r^2 - bound2 < 2 r sqrt(bound2).
+bool horizontal_within(const Rational& q, double r, const Rational& bound2) {
+  const Rational radius(r), excess = q - radius * radius - bound2;
+  if (excess < 0) return true;
+  return r > 0 && excess * excess < 4 * radius * radius * bound2;
+}
+
+double rational_down(const Rational& q) {
+  BigFloat v(q, MPFR_RNDD);
+  return mpfr_get_d(v.v, MPFR_RNDD);
+}
+
+// sqrt(h^2 + v^2) rounded down, for h >= 0 rounded down and v exact.
+double hypot_down(double h, const Rational& v) {
+  BigFloat sum(v * v, MPFR_RNDD), h2(Rational(h), MPFR_RNDD);
+  mpfr_sqr(h2.v, h2.v, MPFR_RNDD);
+  mpfr_add(sum.v, sum.v, h2.v, MPFR_RNDD);
+  mpfr_sqrt(sum.v, sum.v, MPFR_RNDD);
+  return mpfr_get_d(sum.v, MPFR_RNDD);
+}
+
+// How the point (p, z) violates the margin of the closed prism over `zone` between the
+// altitudes: its distance is the hypotenuse of the horizontal distance to the footprint and the
+// vertical one to [floor, ceiling] (the prism is their product). A planar scenario is z = 0
+// against unbounded altitudes: the planar distance.
+template <class Footprint>
+std::optional<Encroachment> encroachment(const Complex<double>& p, double z, const Footprint& zone,
+                                         const AltitudeRange& altitude, double margin) {
+  const Horizontal h = horizontal(p, zone, margin);
+  const Rational vertical = z < altitude.floor     ? Rational(altitude.floor) - Rational(z)
+                            : z > altitude.ceiling ? Rational(z) - Rational(altitude.ceiling)
+                                                   : Rational(0);
+  const Rational margin2 = Rational(margin) * Rational(margin);
+  if (vertical == 0) {
+    if (h.side == Horizontal::Side::interior && altitude.floor < z && z < altitude.ceiling)
+      return Encroachment{Encroachment::Kind::inside};
+    if (h.side != Horizontal::Side::outside)
+      return margin > 0 ? std::optional(Encroachment{Encroachment::Kind::on_boundary}) : std::nullopt;
+    if (!h.q || !horizontal_within(*h.q, h.r, margin2)) return std::nullopt;
+    return Encroachment{Encroachment::Kind::closer,
+                        h.r > 0 ? distance_beyond_radius_down(*h.q, h.r) : sqrt_down(*h.q)};
+  }
+  const Rational bound2 = margin2 - vertical * vertical;  // what the horizontal distance may use
+  if (!(bound2 > 0)) return std::nullopt;
+  if (h.side != Horizontal::Side::outside) return Encroachment{Encroachment::Kind::closer, rational_down(vertical)};
+  if (!h.q || !horizontal_within(*h.q, h.r, bound2)) return std::nullopt;
+  const double across = h.r > 0 ? distance_beyond_radius_down(*h.q, h.r) : sqrt_down(*h.q);
+  return Encroachment{Encroachment::Kind::closer, hypot_down(across, vertical)};
 }
 
 // Six significant digits, or all of them when six would round up to the margin.
@@ -514,10 +590,17 @@ std::string distance_text(double distance, double margin) {
 void require_safe_ends(const Scenario& sc) {
   for (std::size_t i = 0; i < sc.uavs.size(); ++i) {
     const UavSpec& u = sc.uavs[i];
-    for (const auto& [which, pose] : {std::pair<const char*, const Pose&>{"start", u.start}, {"goal", u.goal}}) {
-      const Complex<double> point{pose.x, pose.y};  // clang 14 lambdas cannot capture a structured binding
+    struct End {
+      const char* which;
+      Complex<double> point;
+      double z;
+    };
+    for (const End& end : {End{"start", {u.start.x, u.start.y}, u.start_z}, End{"goal", {u.goal.x, u.goal.y}, u.goal_z}}) {
+      const char* which = end.which;
       for (std::size_t j = 0; j < sc.zones.size(); ++j) {
-        const auto e = std::visit([&](const auto& z) { return encroachment(point, z, u.safety_margin); }, sc.zones[j]);
+        const AltitudeRange altitude = j < sc.zone_altitudes.size() ? sc.zone_altitudes[j] : AltitudeRange{};
+        const auto e = std::visit(
+            [&](const auto& zone) { return encroachment(end.point, end.z, zone, altitude, u.safety_margin); }, sc.zones[j]);
         if (!e) continue;
         const std::string zone = "zone " + string_literal(sc.zone_ids[j]);
         const std::string closer = ", closer than its safety_margin " + num(u.safety_margin);
@@ -545,7 +628,7 @@ ZoneList parse_zones(const nlohmann::json& zs) {
   for (std::size_t j = 0; j < zs.size(); ++j) {
     const std::string p = element("zones", j);
     const json& z = object(zs[j], p);
-    only_keys(z, p, {"id", "polygon", "circle"});
+    only_keys(z, p, {"id", "polygon", "circle", "floor", "ceiling"});
     const std::string id = id_of(z, p);
     if (!zone_ids.insert(id).second) fail(member(p, "id"), "duplicate id " + string_literal(id));
     const json* poly = optional(z, "polygon");
@@ -555,6 +638,12 @@ ZoneList parse_zones(const nlohmann::json& zs) {
     if (poly) list.zones.emplace_back(parse_polygon(*poly, member(p, "polygon")));
     else list.zones.emplace_back(parse_circle(*circ, member(p, "circle")));
     list.ids.push_back(id);
+    AltitudeRange altitude;
+    if (const json* f = optional(z, "floor")) altitude.floor = finite_number(*f, member(p, "floor"));
+    if (const json* c = optional(z, "ceiling")) altitude.ceiling = finite_number(*c, member(p, "ceiling"));
+    if (!(altitude.floor < altitude.ceiling))
+      fail(member(p, "ceiling"), "must be above the floor " + num(altitude.floor) + " (got " + num(altitude.ceiling) + ")");
+    list.altitudes.push_back(altitude);
   }
   return list;
 }
@@ -568,13 +657,49 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
   sc.name = string(required(doc, root, "name"), "name");
   require_file_name(sc.name, "name", "it names the output files");
 
-  std::optional<double> default_rho, default_ds, default_speed;
+  // Spatial when any pose has z or any zone a floor or ceiling (scenario.md); `spatial_because`
+  // names the first such value, for the messages that need it.
+  std::optional<std::string> spatial_because;
+  const json* uavs_json = optional(doc, "uavs");
+  if (uavs_json && uavs_json->is_array())
+    for (std::size_t i = 0; i < uavs_json->size() && !spatial_because; ++i)
+      for (const char* end : {"start", "goal"}) {
+        const json& u = (*uavs_json)[i];
+        const json* pose = u.is_object() ? optional(u, end) : nullptr;
+        if (pose && pose->is_object() && optional(*pose, "z")) {
+          spatial_because = member(member(element("uavs", i), end), "z");
+          break;
+        }
+      }
+  const json* zones_json = optional(doc, "zones");
+  if (!spatial_because && zones_json && zones_json->is_array())
+    for (std::size_t j = 0; j < zones_json->size() && !spatial_because; ++j)
+      for (const char* key : {"floor", "ceiling"}) {
+        const json& z = (*zones_json)[j];
+        if (z.is_object() && optional(z, key)) {
+          spatial_because = member(element("zones", j), key);
+          break;
+        }
+      }
+  sc.spatial = spatial_because.has_value();
+  // The spatial keys of a UAV or of defaults, in a planar scenario: an error, not silently unused.
+  const auto spatial_key = [&](const json& j, const std::string& path, std::string_view key) -> const json* {
+    const json* v = optional(j, key);
+    if (v && !sc.spatial)
+      fail(member(path, key), "applies to spatial scenarios only (no pose has \"z\" and no zone a floor or ceiling)");
+    return v;
+  };
+
+  std::optional<double> default_rho, default_ds, default_speed, default_climb, default_descent;
   if (const json* d = optional(doc, "defaults")) {
     object(*d, "defaults");
-    only_keys(*d, "defaults", {"min_turn_radius", "safety_margin", "speed"});
+    only_keys(*d, "defaults", {"min_turn_radius", "safety_margin", "speed", "max_climb_deg", "max_descent_deg"});
     if (const json* v = optional(*d, "min_turn_radius")) default_rho = positive(*v, "defaults.min_turn_radius");
     if (const json* v = optional(*d, "safety_margin")) default_ds = non_negative(*v, "defaults.safety_margin");
     if (const json* v = optional(*d, "speed")) default_speed = positive(*v, "defaults.speed");
+    if (const json* v = spatial_key(*d, "defaults", "max_climb_deg")) default_climb = angle_bound(*v, "defaults.max_climb_deg");
+    if (const json* v = spatial_key(*d, "defaults", "max_descent_deg"))
+      default_descent = angle_bound(*v, "defaults.max_descent_deg");
   }
 
   const json& uavs = array(required(doc, root, "uavs"), "uavs");
@@ -583,13 +708,30 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
   for (std::size_t i = 0; i < uavs.size(); ++i) {
     const std::string p = element("uavs", i);
     const json& u = object(uavs[i], p);
-    only_keys(u, p, {"id", "start", "goal", "min_turn_radius", "safety_margin", "speed", "arrival_offset"});
+    only_keys(u, p, {"id", "start", "goal", "min_turn_radius", "safety_margin", "speed", "arrival_offset", "max_climb_deg",
+                     "max_descent_deg"});
     UavSpec spec;
     spec.id = string(required(u, p, "id"), member(p, "id"));
     require_file_name(spec.id, member(p, "id"), "it names the trajectory file <id>.csv");
     if (!uav_ids.insert(spec.id).second) fail(member(p, "id"), "duplicate id " + string_literal(spec.id));
-    spec.start = parse_pose(required(u, p, "start"), member(p, "start"), spec.start_heading_deg);
-    spec.goal = parse_pose(required(u, p, "goal"), member(p, "goal"), spec.goal_heading_deg);
+    if (const json* v = spatial_key(u, p, "max_climb_deg")) spec.max_climb_deg = angle_bound(*v, member(p, "max_climb_deg"));
+    else if (default_climb) spec.max_climb_deg = *default_climb;
+    if (const json* v = spatial_key(u, p, "max_descent_deg"))
+      spec.max_descent_deg = angle_bound(*v, member(p, "max_descent_deg"));
+    else if (default_descent) spec.max_descent_deg = *default_descent;
+    for (const char* end : {"start", "goal"}) {
+      const std::string ep = member(p, end);
+      const PoseInput in = parse_pose(required(u, p, end), ep);
+      if (sc.spatial && !in.z) fail(member(ep, "z"), "missing: the scenario is spatial (" + *spatial_because + " is given)");
+      if (in.climb_deg > spec.max_climb_deg || in.climb_deg < -spec.max_descent_deg)
+        fail(member(ep, "climb_deg"), num(in.climb_deg) + " is outside the UAV's flight-path angle bounds [-" +
+                                          num(spec.max_descent_deg) + ", " + num(spec.max_climb_deg) + "]");
+      const bool is_start = end == std::string_view("start");
+      (is_start ? spec.start : spec.goal) = in.pose;
+      (is_start ? spec.start_heading_deg : spec.goal_heading_deg) = in.heading_deg;
+      (is_start ? spec.start_z : spec.goal_z) = in.z.value_or(0.0) == 0 ? 0.0 : *in.z;
+      (is_start ? spec.start_climb_deg : spec.goal_climb_deg) = in.climb_deg == 0 ? 0.0 : in.climb_deg;
+    }
     if (const json* v = optional(u, "min_turn_radius")) spec.min_turn_radius = positive(*v, member(p, "min_turn_radius"));
     else if (default_rho) spec.min_turn_radius = *default_rho;
     else fail(member(p, "min_turn_radius"), "missing (and no defaults.min_turn_radius)");
@@ -606,11 +748,11 @@ Scenario parse_scenario(const nlohmann::json& doc, UnsafeEnds ends) {
     sc.uavs.push_back(std::move(spec));
   }
 
-  if (const json* zs = optional(doc, "zones")) {
-    ZoneList zones = parse_zones(*zs);
+  if (zones_json) {
+    ZoneList zones = parse_zones(*zones_json);
     sc.zones = std::move(zones.zones);
     sc.zone_ids = std::move(zones.ids);
-    sc.zone_altitudes.assign(sc.zones.size(), AltitudeRange{});
+    sc.zone_altitudes = std::move(zones.altitudes);
   }
   // The paper's d_s > rho is about passing zones; without any it says nothing.
   if (!sc.zones.empty())

@@ -80,11 +80,14 @@ struct Scenario {
 // gives speeds: the option is ignored.
 bool apply_speed_option(Scenario& scenario, double speed);
 
-// A scenario's `zones` array on its own (every rule of scenario.md; messages name
-// "zones[j]..."), e.g. for certifying clearance outside a plan. Throws InputError.
+// A scenario's `zones` array on its own (every rule of scenario.md, floor and ceiling included;
+// messages name "zones[j]..."), e.g. for certifying clearance outside a plan. Throws InputError.
 struct ZoneList {
   std::vector<Zone> zones;
   std::vector<std::string> ids;  // ids[j] names zones[j]
+  // altitudes[j]: zones[j]'s `floor` and `ceiling` (unbounded where absent; floor < ceiling).
+  // Built in code it may be left empty: every zone is then unbounded.
+  std::vector<AltitudeRange> altitudes;
 };
 ZoneList parse_zones(const nlohmann::json& zones);
 

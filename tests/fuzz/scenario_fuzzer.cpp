@@ -44,8 +44,20 @@ void check_postconditions(const Scenario& sc) {
     require(heading_reduced(u.start.heading) && heading_reduced(u.goal.heading), "headings in (-pi, pi]");
     require(std::isfinite(u.min_turn_radius) && u.min_turn_radius > 0, "rho > 0");
     require(std::isfinite(u.safety_margin) && u.safety_margin >= 0, "d_s >= 0");
+    require(u.max_climb_deg > 0 && u.max_climb_deg < 90 && u.max_descent_deg > 0 && u.max_descent_deg < 90,
+            "flight-path angle bounds in (0, 90)");
+    for (double climb : {u.start_climb_deg, u.goal_climb_deg})
+      require(climb >= -u.max_descent_deg && climb <= u.max_climb_deg, "end flight-path angles within the bounds");
+    require(std::isfinite(u.start_z) && std::isfinite(u.goal_z), "finite altitudes");
+    require(sc.spatial || (u.start_z == 0 && u.goal_z == 0 && u.start_climb_deg == 0 && u.goal_climb_deg == 0),
+            "a planar scenario flies level at z = 0");
   }
   require(sc.zones.size() == sc.zone_ids.size(), "one id per zone");
+  require(sc.zone_altitudes.size() == sc.zones.size(), "one altitude range per zone");
+  for (const phplan::AltitudeRange& a : sc.zone_altitudes) {
+    require(a.floor < a.ceiling, "floor < ceiling");
+    require(sc.spatial || a.unbounded(), "a planar scenario's zones are unbounded");
+  }
   for (const phplan::Zone& z : sc.zones) {
     if (const auto* poly = std::get_if<phplan::PolygonZone>(&z)) require(poly->vertices.size() >= 3, "3 vertices");
     else require(std::get<phplan::DiscZone>(z).radius > 0, "radius > 0");
@@ -58,13 +70,19 @@ bool same_pose(const phplan::Pose& a, const phplan::Pose& b) {
 }
 
 bool same(const Scenario& a, const Scenario& b) {
-  if (a.name != b.name || a.uavs.size() != b.uavs.size() || a.zone_ids != b.zone_ids ||
+  if (a.name != b.name || a.spatial != b.spatial || a.uavs.size() != b.uavs.size() || a.zone_ids != b.zone_ids ||
       a.separation != b.separation || a.warnings != b.warnings)
     return false;
+  if (a.zone_altitudes.size() != b.zone_altitudes.size()) return false;
+  for (std::size_t j = 0; j < a.zone_altitudes.size(); ++j)
+    if (a.zone_altitudes[j].floor != b.zone_altitudes[j].floor || a.zone_altitudes[j].ceiling != b.zone_altitudes[j].ceiling)
+      return false;
   for (std::size_t i = 0; i < a.uavs.size(); ++i) {
     const phplan::UavSpec &u = a.uavs[i], &v = b.uavs[i];
     if (u.id != v.id || !same_pose(u.start, v.start) || !same_pose(u.goal, v.goal) ||
-        u.min_turn_radius != v.min_turn_radius || u.safety_margin != v.safety_margin)
+        u.min_turn_radius != v.min_turn_radius || u.safety_margin != v.safety_margin || u.start_z != v.start_z ||
+        u.goal_z != v.goal_z || u.start_climb_deg != v.start_climb_deg || u.goal_climb_deg != v.goal_climb_deg ||
+        u.max_climb_deg != v.max_climb_deg || u.max_descent_deg != v.max_descent_deg)
       return false;
   }
   return true;
