@@ -16,6 +16,9 @@ namespace phplan {
 class ArcLengthInverse {
  public:
   explicit ArcLengthInverse(const PHQuintic<double>& curve);
+  // Any PH curve's, from its exact arc length polynomial s(t) (degree 5, s(0) = 0): e.g. a
+  // spatial quintic's sigma().integral().
+  explicit ArcLengthInverse(const Bernstein<Rational>& arc_length);
   double operator()(double s) const;  // throws std::invalid_argument outside [0, L]
   double length() const { return length_; }  // L rounded to nearest
 

@@ -65,13 +65,26 @@ Rational chain_length(std::span<const PHQuintic<double>> chain) {
   return sum;
 }
 
-ChainArcLength::ChainArcLength(std::span<const PHQuintic<double>> chain) {
-  if (chain.empty()) throw std::invalid_argument("chain: expected at least one segment");
+namespace {
+template <class Curve>
+std::vector<Bernstein<Rational>> arc_length_polynomials(std::span<const Curve> chain) {
+  std::vector<Bernstein<Rational>> out;
+  for (const Curve& c : chain) out.push_back(c.template convert<Rational>().arc_length_polynomial());
+  return out;
+}
+}  // namespace
+
+ChainArcLength::ChainArcLength(std::span<const PHQuintic<double>> chain) : ChainArcLength(arc_length_polynomials(chain)) {}
+ChainArcLength::ChainArcLength(std::span<const SpatialPHQuintic<double>> chain)
+    : ChainArcLength(arc_length_polynomials(chain)) {}
+
+ChainArcLength::ChainArcLength(const std::vector<Bernstein<Rational>>& arc_lengths) {
+  if (arc_lengths.empty()) throw std::invalid_argument("chain: expected at least one segment");
   Rational sum(0);
   offsets_.push_back(0);
-  for (const auto& c : chain) {
-    inverses_.emplace_back(c);
-    sum += c.convert<Rational>().arc_length();
+  for (const Bernstein<Rational>& s : arc_lengths) {
+    inverses_.emplace_back(s);
+    sum += s(Rational(1));
     offsets_.push_back(round_to_nearest(sum));
   }
 }

@@ -8,6 +8,7 @@
 #include "certificates.h"
 #include "measures.h"
 #include "ph_quintic.h"
+#include "spatial_ph_quintic.h"
 
 #include <span>
 #include <vector>
@@ -49,6 +50,7 @@ Rational chain_length(std::span<const PHQuintic<double>> chain);
 class ChainArcLength {
  public:
   explicit ChainArcLength(std::span<const PHQuintic<double>> chain);
+  explicit ChainArcLength(std::span<const SpatialPHQuintic<double>> chain);  // 3D arc length
   struct Location {
     std::size_t segment = 0;
     double t = 0;
@@ -60,6 +62,7 @@ class ChainArcLength {
  private:
   std::vector<ArcLengthInverse> inverses_;
   std::vector<double> offsets_;  // S_0 = 0, ..., S_n = L
+  explicit ChainArcLength(const std::vector<Bernstein<Rational>>& arc_lengths);  // each segment's exact s(t)
 };
 
 // The certificates of a chain: each segment's, and the path's combined from them (max of the

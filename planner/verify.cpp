@@ -136,7 +136,7 @@ Verification verify_report(const Scenario& scenario, const PlanReport& report) {
     v.uav.nearest_zone_id = zone_id(clearance.path);
     if (path.size() > 1)
       for (std::size_t k = 0; k < path.size(); ++k)
-        v.uav.segment_certificates.push_back({curvature.segments[k], clearance.segments[k], zone_id(clearance.segments[k])});
+        v.uav.segment_certificates.push_back({curvature.segments[k], clearance.segments[k], zone_id(clearance.segments[k]), std::nullopt});
     const std::string where = v.uav.curvature->segment ? " in segments[" + std::to_string(*v.uav.curvature->segment) + "]" : "";
     if (!v.uav.curvature->certified)
       out.failures.push_back(spec.id + ": curvature bound 1/" + fmt(spec.min_turn_radius) + " not certified (max |kappa| in [" +

@@ -1,6 +1,7 @@
 #include "plan_output.h"
 
 #include "ph_chain.h"
+#include "spatial_chain.h"
 #include "trajectory.h"
 
 #include <cmath>
@@ -17,12 +18,15 @@ PlanOutputs compose_outputs(const PlanReport& report, std::string_view scenario_
   if (report.status == "solved")  // no trajectory a controller could mistake for a plan
     for (const UavReport& u : report.uavs) {
       const double own_speed = u.speed.value_or(speed);
-      const double rows = round_to_nearest(chain_length(u.segments)) / (own_speed * dt);
+      const bool spatial = !u.spatial_segments.empty();
+      const double length = round_to_nearest(spatial ? spatial_chain_length(u.spatial_segments) : chain_length(u.segments));
+      const double rows = length / (own_speed * dt);
       if (!(rows <= kMaxTrajectoryRows))
         throw InputError("--dt", "UAV \"" + u.id + "\"'s trajectory would have " + std::to_string(rows) +
                                      " rows (more than " + std::to_string(kMaxTrajectoryRows) +
                                      "); choose a larger --dt or --speed");
-      out.files.emplace_back(u.id + ".csv", trajectory_csv(u.segments, own_speed, dt, u.arrival_time));
+      out.files.emplace_back(u.id + ".csv", spatial ? trajectory_csv(u.spatial_segments, own_speed, dt, u.arrival_time)
+                                                    : trajectory_csv(u.segments, own_speed, dt, u.arrival_time));
     }
   // Last, so that a directory holding a report.json is complete (a sweep resumes on that).
   out.files.emplace_back("report.json", to_ordered_json(report).dump(2) + "\n");

@@ -2,6 +2,7 @@
 
 #include "measures.h"
 #include "ph_chain.h"
+#include "spatial_chain.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -38,6 +39,25 @@ template <class J>
 J point(const Complex<double>& z) {
   return J::array({number<J>(z.re), number<J>(z.im)});
 }
+template <class J>
+J point(const Vec3<double>& p) {
+  return J::array({number<J>(p.x), number<J>(p.y), number<J>(p.z)});
+}
+template <class J>
+J quaternion(const Quaternion<double>& q) {
+  return J::array({number<J>(q.a), number<J>(q.x), number<J>(q.y), number<J>(q.z)});
+}
+
+// The witness and the effort of a curvature or climb certificate, into j.
+template <class J, class Certificate>
+void proof_json(J& j, const Certificate& c) {
+  if (c.witness_t) j["witness_t"] = number<J>(*c.witness_t);
+  if (c.witness_exact) j["witness_t_exact"] = *c.witness_exact;
+  if (c.cusp) j["cusp"] = true;
+  if (c.segment) j["segment"] = *c.segment;
+  j["nodes"] = c.nodes;
+  j["exact_fallback"] = c.exact_fallback;
+}
 
 template <class J>
 J curvature_json(const CurvatureCertificate& c) {
@@ -46,12 +66,7 @@ J curvature_json(const CurvatureCertificate& c) {
   j["upper"] = number<J>(c.upper);
   j["limit"] = number<J>(c.limit);
   j["certified"] = c.certified;
-  if (c.witness_t) j["witness_t"] = number<J>(*c.witness_t);
-  if (c.witness_exact) j["witness_t_exact"] = *c.witness_exact;
-  if (c.cusp) j["cusp"] = true;
-  if (c.segment) j["segment"] = *c.segment;
-  j["nodes"] = c.nodes;
-  j["exact_fallback"] = c.exact_fallback;
+  proof_json(j, c);
   return j;
 }
 
@@ -68,6 +83,19 @@ J clearance_json(const ClearanceCertificate& c, const std::optional<std::string>
   if (c.segment) j["segment"] = *c.segment;
   j["nodes"] = c.nodes;
   j["exact_fallback"] = c.exact_fallback;
+  return j;
+}
+
+template <class J>
+J climb_json(const ClimbCertificate& c) {
+  J j = J::object();
+  j["lower"] = number<J>(c.lower);
+  j["upper"] = number<J>(c.upper);
+  j["limits"] = J::array({number<J>(-c.max_descent_deg), number<J>(c.max_climb_deg)});
+  j["certified"] = c.certified;
+  j["lowest"] = number<J>(c.lowest);
+  j["highest"] = number<J>(c.highest);
+  proof_json(j, c);
   return j;
 }
 
@@ -121,6 +149,47 @@ void curve_json(J& j, const PHQuintic<double>& curve) {
   j["length"] = number<J>(exact_length(std::span(&curve, 1)));
 }
 
+// A spatial curve (report.md, "Spatial paths"): start [x, y, z], preimage {A0, A1, A2} as
+// [a, ax, ay, az], and the derived 3D bezier and exact length.
+template <class J>
+void curve_json(J& j, const SpatialPHQuintic<double>& curve) {
+  j["start"] = point<J>(curve.start());
+  const auto& a = curve.preimage();
+  J pre = J::object();
+  pre["A0"] = quaternion<J>(a[0]);
+  pre["A1"] = quaternion<J>(a[1]);
+  pre["A2"] = quaternion<J>(a[2]);
+  j["preimage"] = std::move(pre);
+  J bez = J::array();
+  for (const auto& p : curve.control_points()) bez.push_back(point<J>(p));
+  j["bezier"] = std::move(bez);
+  j["length"] = number<J>(round_to_nearest(curve.convert<Rational>().arc_length()));
+}
+
+// The path, single-quintic form or `segments`, planar or spatial alike.
+template <class J, class Curve>
+void path_json(J& j, const UavReport& u, std::span<const Curve> path, double length) {
+  if (path.size() == 1) {
+    curve_json(j, path.front());
+    return;
+  }
+  j["start"] = point<J>(path.front().start());
+  J segments = J::array();
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    J seg = J::object();
+    curve_json(seg, path[k]);
+    if (k < u.segment_certificates.size()) {
+      const SegmentReport& c = u.segment_certificates[k];
+      if (c.curvature) seg["curvature"] = curvature_json<J>(*c.curvature);
+      if (c.clearance) seg["clearance"] = clearance_json<J>(*c.clearance, c.nearest_zone_id);
+      if (c.climb) seg["climb"] = climb_json<J>(*c.climb);
+    }
+    segments.push_back(std::move(seg));
+  }
+  j["segments"] = std::move(segments);
+  j["length"] = number<J>(length);
+}
+
 template <class J>
 J uav_json(const UavReport& u) {
   J j = J::object();
@@ -129,25 +198,10 @@ J uav_json(const UavReport& u) {
   if (u.reason) j["reason"] = *u.reason;
   if (u.c0) j["c0"] = number<J>(*u.c0);
   if (u.c5) j["c5"] = number<J>(*u.c5);
-  const double length = exact_length(u.segments);
-  if (u.segments.size() == 1) {
-    curve_json(j, u.segments.front());
-  } else {
-    j["start"] = point<J>(u.segments.front().start());
-    J segments = J::array();
-    for (std::size_t k = 0; k < u.segments.size(); ++k) {
-      J seg = J::object();
-      curve_json(seg, u.segments[k]);
-      if (k < u.segment_certificates.size()) {
-        const SegmentReport& c = u.segment_certificates[k];
-        if (c.curvature) seg["curvature"] = curvature_json<J>(*c.curvature);
-        if (c.clearance) seg["clearance"] = clearance_json<J>(*c.clearance, c.nearest_zone_id);
-      }
-      segments.push_back(std::move(seg));
-    }
-    j["segments"] = std::move(segments);
-    j["length"] = number<J>(length);
-  }
+  const bool spatial = !u.spatial_segments.empty();
+  const double length = spatial ? round_to_nearest(spatial_chain_length(u.spatial_segments)) : exact_length(u.segments);
+  if (spatial) path_json(j, u, std::span<const SpatialPHQuintic<double>>(u.spatial_segments), length);
+  else path_json(j, u, std::span<const PHQuintic<double>>(u.segments), length);
   if (u.speed) j["speed"] = number<J>(*u.speed);
   if (u.arrival_time) j["arrival_time"] = number<J>(*u.arrival_time);
   if (u.end_error) j["end_error"] = number<J>(*u.end_error);
@@ -158,6 +212,7 @@ J uav_json(const UavReport& u) {
   if (u.common_length_deviation) j["common_length_deviation"] = number<J>(*u.common_length_deviation);
   if (u.curvature) j["curvature"] = curvature_json<J>(*u.curvature);
   if (u.clearance) j["clearance"] = clearance_json<J>(*u.clearance, u.nearest_zone_id);
+  if (u.climb) j["climb"] = climb_json<J>(*u.climb);
   if (u.paper_offset_test) j["paper_offset_test"] = paper_offset_json<J>(*u.paper_offset_test);
   if (u.search) j["search"] = search_json<J>(*u.search);
   return j;
@@ -211,6 +266,17 @@ void keys(const json& j, const std::string& path, bool strict, std::initializer_
   if (strict) only_keys(j, path, allowed);
 }
 
+// What proof_json writes.
+template <class Certificate>
+void parse_proof(const json& j, const std::string& p, Certificate& c) {
+  if (const json* v = optional(j, "witness_t")) c.witness_t = real(*v, member(p, "witness_t"));
+  if (const json* v = optional(j, "witness_t_exact")) c.witness_exact = string(*v, member(p, "witness_t_exact"));
+  if (const json* v = optional(j, "cusp")) c.cusp = boolean(*v, member(p, "cusp"));
+  if (const json* v = optional(j, "segment")) c.segment = static_cast<int>(integer(*v, member(p, "segment")));
+  if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
+  if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
+}
+
 CurvatureCertificate parse_curvature(const json& j, const std::string& p, bool strict) {
   object(j, p);
   keys(j, p, strict,
@@ -220,12 +286,7 @@ CurvatureCertificate parse_curvature(const json& j, const std::string& p, bool s
   c.upper = real(required(j, p, "upper"), member(p, "upper"));
   c.limit = real(required(j, p, "limit"), member(p, "limit"));
   c.certified = boolean(required(j, p, "certified"), member(p, "certified"));
-  if (const json* v = optional(j, "witness_t")) c.witness_t = real(*v, member(p, "witness_t"));
-  if (const json* v = optional(j, "witness_t_exact")) c.witness_exact = string(*v, member(p, "witness_t_exact"));
-  if (const json* v = optional(j, "cusp")) c.cusp = boolean(*v, member(p, "cusp"));
-  if (const json* v = optional(j, "segment")) c.segment = static_cast<int>(integer(*v, member(p, "segment")));
-  if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
-  if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
+  parse_proof(j, p, c);
   return c;
 }
 
@@ -270,15 +331,58 @@ SeparationCertificate parse_separation(const json& j, const std::string& p,
   return c;
 }
 
-void check_bezier(const json& v, const std::string& bp) {  // derived from the preimage; shape checked only
-  if (!v.is_array() || v.size() != 6) fail(bp, "expected 6 control points [x, y]");
+// Control points of `dimension` coordinates ([x, y] or [x, y, z]): derived from the preimage, so
+// shape checked only.
+void check_bezier(const json& v, const std::string& bp, std::size_t dimension = 2) {
+  const char* shape = dimension == 2 ? "[x, y]" : "[x, y, z]";
+  if (!v.is_array() || v.size() != 6) fail(bp, std::string("expected 6 control points ") + shape);
   for (std::size_t i = 0; i < 6; ++i) {  // may overflow where the definition does not
     const json& q = v[i];
     const std::string qp = element(bp, i);
-    if (!q.is_array() || q.size() != 2) fail(qp, "expected [x, y]");
-    real(q[0], element(qp, 0));
-    real(q[1], element(qp, 1));
+    if (!q.is_array() || q.size() != dimension) fail(qp, std::string("expected ") + shape);
+    for (std::size_t c = 0; c < dimension; ++c) real(q[c], element(qp, c));
   }
+}
+
+// `n` finite numbers in an array, else "expected <shape>".
+std::vector<double> finite_numbers(const json& j, const std::string& path, std::size_t n, const char* shape) {
+  if (!j.is_array() || j.size() != n) fail(path, std::string("expected ") + shape);
+  std::vector<double> v;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!j[i].is_number()) fail(path, std::string("expected ") + shape);
+    v.push_back(finite_number(j[i], element(path, i)));
+  }
+  return v;
+}
+Vec3<double> triple(const json& j, const std::string& path) {
+  const std::vector<double> v = finite_numbers(j, path, 3, "[x, y, z]");
+  return {v[0], v[1], v[2]};
+}
+Quaternion<double> quaternion(const json& j, const std::string& path) {
+  const std::vector<double> v = finite_numbers(j, path, 4, "[a, ax, ay, az]");
+  return {v[0], v[1], v[2], v[3]};
+}
+// A spatial entry's start is [x, y, z]; a planar one's [x, y].
+bool spatial_start(const json& start) { return start.is_array() && start.size() == 3; }
+
+ClimbCertificate parse_climb(const json& j, const std::string& p, bool strict) {
+  object(j, p);
+  keys(j, p, strict,
+       {"lower", "upper", "limits", "certified", "lowest", "highest", "witness_t", "witness_t_exact", "cusp", "segment",
+        "nodes", "exact_fallback"});
+  ClimbCertificate c;
+  c.lower = real(required(j, p, "lower"), member(p, "lower"));
+  c.upper = real(required(j, p, "upper"), member(p, "upper"));
+  const std::vector<double> limits =
+      finite_numbers(required(j, p, "limits"), member(p, "limits"), 2, "[-max_descent_deg, max_climb_deg]");
+  c.max_descent_deg = limits[0] == 0 ? 0.0 : -limits[0];
+  c.max_climb_deg = limits[1];
+  c.certified = boolean(required(j, p, "certified"), member(p, "certified"));
+  // The enclosure's inner ends; a foreign report may omit them (then the outer ones).
+  c.lowest = optional(j, "lowest") ? real(*optional(j, "lowest"), member(p, "lowest")) : c.lower;
+  c.highest = optional(j, "highest") ? real(*optional(j, "highest"), member(p, "highest")) : c.upper;
+  parse_proof(j, p, c);
+  return c;
 }
 
 // The curve of an entry with `preimage` (a UAV's single quintic, or one segment), starting at
@@ -296,6 +400,29 @@ PHQuintic<double> parse_curve(const json& j, const std::string& p, bool strict, 
   return PHQuintic<double>(start, w0, w1, w2);
 }
 
+// The spatial curve of an entry with `preimage` {A0, A1, A2}, starting at `start`.
+SpatialPHQuintic<double> parse_spatial_curve(const json& j, const std::string& p, bool strict, const Vec3<double>& start) {
+  const std::string pp = member(p, "preimage");
+  const json& pre = object(required(j, p, "preimage"), pp);
+  keys(pre, pp, strict, {"A0", "A1", "A2"});
+  const Quaternion<double> a0 = quaternion(required(pre, pp, "A0"), member(pp, "A0"));
+  const Quaternion<double> a1 = quaternion(required(pre, pp, "A1"), member(pp, "A1"));
+  const Quaternion<double> a2 = quaternion(required(pre, pp, "A2"), member(pp, "A2"));
+  if (const json* v = optional(j, "bezier")) check_bezier(*v, member(p, "bezier"), 3);
+  if (const json* v = optional(j, "length")) real(*v, member(p, "length"));  // derived; checked only
+  return SpatialPHQuintic<double>(start, a0, a1, a2);
+}
+
+// One curve of a UAV entry or segment: spatial when its start is [x, y, z].
+void parse_any_curve(const json& j, const std::string& p, bool strict, UavReport& u) {
+  const std::string sp = member(p, "start");
+  const json& start = required(j, p, "start");
+  if (spatial_start(start)) u.spatial_segments.push_back(parse_spatial_curve(j, p, strict, triple(start, sp)));
+  else u.segments.push_back(parse_curve(j, p, strict, pair(start, sp)));
+  if (!u.segments.empty() && !u.spatial_segments.empty())
+    fail(sp, "a path's segments are all planar ([x, y]) or all spatial ([x, y, z])");
+}
+
 // segments[k]: {start, preimage, and optionally bezier, length, end_error, curvature, clearance}.
 void parse_segments(const json& v, const std::string& sp, bool strict, UavReport& u) {
   array(v, sp);
@@ -303,13 +430,17 @@ void parse_segments(const json& v, const std::string& sp, bool strict, UavReport
   for (std::size_t k = 0; k < v.size(); ++k) {
     const std::string kp = element(sp, k);
     const json& seg = object(v[k], kp);
-    keys(seg, kp, strict, {"start", "preimage", "bezier", "length", "end_error", "curvature", "clearance"});
-    u.segments.push_back(parse_curve(seg, kp, strict, pair(required(seg, kp, "start"), member(kp, "start"))));
+    keys(seg, kp, strict, {"start", "preimage", "bezier", "length", "end_error", "curvature", "clearance", "climb"});
+    parse_any_curve(seg, kp, strict, u);
     if (const json* e = optional(seg, "end_error")) real(*e, member(kp, "end_error"));  // derived; checked only
     SegmentReport c;
     if (const json* e = optional(seg, "curvature")) c.curvature = parse_curvature(*e, member(kp, "curvature"), strict);
     if (const json* e = optional(seg, "clearance"))
       c.clearance = parse_clearance(*e, member(kp, "clearance"), strict, c.nearest_zone_id);
+    if (const json* e = optional(seg, "climb")) {
+      if (u.spatial_segments.empty()) fail(member(kp, "climb"), "a planar path has no flight-path angle");
+      c.climb = parse_climb(*e, member(kp, "climb"), strict);
+    }
     u.segment_certificates.push_back(std::move(c));
   }
 }
@@ -319,7 +450,7 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   keys(j, p, strict,
        {"id", "status", "reason", "c0", "c5", "start", "preimage", "segments", "bezier", "length", "end_error",
         "dubins_length", "length_over_dubins", "common_length_deviation", "curvature", "clearance",
-        "paper_offset_test", "search", "speed", "arrival_time"});
+        "paper_offset_test", "search", "speed", "arrival_time", "climb"});
   UavReport u;
   u.id = string(required(j, p, "id"), member(p, "id"));
   if (const json* v = optional(j, "status")) u.status = string(*v, member(p, "status"));
@@ -332,11 +463,14 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
     parse_segments(*segments, member(p, "segments"), strict, u);
     if (optional(j, "bezier")) fail(member(p, "bezier"), "a multi-segment path has bezier per segment");
     if (const json* v = optional(j, "length")) real(*v, member(p, "length"));  // derived; checked only
-    if (const json* v = optional(j, "start");
-        v && !(pair(*v, member(p, "start")) == u.segments.front().start()))
-      fail(member(p, "start"), "differs from segments[0].start");
+    if (const json* v = optional(j, "start")) {
+      const bool same = u.spatial_segments.empty()
+                            ? !spatial_start(*v) && pair(*v, member(p, "start")) == u.segments.front().start()
+                            : spatial_start(*v) && triple(*v, member(p, "start")) == u.spatial_segments.front().start();
+      if (!same) fail(member(p, "start"), "differs from segments[0].start");
+    }
   } else {
-    u.segments.push_back(parse_curve(j, p, strict, pair(required(j, p, "start"), member(p, "start"))));
+    parse_any_curve(j, p, strict, u);
   }
   if (const json* v = optional(j, "speed")) u.speed = finite_number(*v, member(p, "speed"));
   if (const json* v = optional(j, "arrival_time")) u.arrival_time = finite_number(*v, member(p, "arrival_time"));
@@ -350,6 +484,10 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   if (const json* v = optional(j, "curvature")) u.curvature = parse_curvature(*v, member(p, "curvature"), strict);
   if (const json* v = optional(j, "clearance"))
     u.clearance = parse_clearance(*v, member(p, "clearance"), strict, u.nearest_zone_id);
+  if (const json* v = optional(j, "climb")) {
+    if (u.spatial_segments.empty()) fail(member(p, "climb"), "a planar path has no flight-path angle");
+    u.climb = parse_climb(*v, member(p, "climb"), strict);
+  }
   return u;
 }
 

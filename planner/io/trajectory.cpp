@@ -18,20 +18,26 @@ std::string shortest_decimal(double v) {
 
 namespace {
 
+constexpr double kDegrees = 180 / std::numbers::pi;
+
 TrajectoryRow row(const PHQuintic<double>& curve, double time, double s, double t) {
   const Complex<double> p = curve.point(t), d = curve.hodograph_at(t);
-  return {time, s, p.re, p.im, std::atan2(d.im, d.re) * 180 / std::numbers::pi, curve.curvature(t)};
+  return {time, s, p.re, p.im, std::atan2(d.im, d.re) * kDegrees, curve.curvature(t)};
 }
 
-}  // namespace
+SpatialTrajectoryRow row(const SpatialPHQuintic<double>& curve, double time, double s, double t) {
+  const Vec3<double> p = curve.point(t), d = curve.hodograph_at(t);
+  return {time, s, p.x, p.y, p.z, std::atan2(d.y, d.x) * kDegrees, climb_angle(curve, t) * kDegrees, curvature(curve, t)};
+}
 
-std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> path, double speed, double dt,
-                                           std::optional<double> arrival) {
+// The rows at time k dt along the chain, then the arrival row (t = 1 on the last segment).
+template <class Row, class Curve>
+std::vector<Row> rows_along(std::span<const Curve> path, double speed, double dt, std::optional<double> arrival) {
   if (!(std::isfinite(speed) && speed > 0)) throw std::invalid_argument("speed: expected a finite number > 0");
   if (!(std::isfinite(dt) && dt > 0)) throw std::invalid_argument("dt: expected a finite number > 0");
   const ChainArcLength along(path);
   const double length = along.length();
-  std::vector<TrajectoryRow> rows;
+  std::vector<Row> rows;
   // Steps are k * dt (not accumulated sums, which drift); a step within rounding of the
   // arrival is the arrival row itself.
   for (long k = 0;; ++k) {
@@ -44,17 +50,41 @@ std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> pa
   return rows;
 }
 
+void append_line(std::string& out, std::initializer_list<double> values) {
+  bool first = true;
+  for (double v : values) {
+    if (!first) out += ',';
+    out += shortest_decimal(v);
+    first = false;
+  }
+  out += '\n';
+}
+
+}  // namespace
+
+std::vector<TrajectoryRow> trajectory_rows(std::span<const PHQuintic<double>> path, double speed, double dt,
+                                           std::optional<double> arrival) {
+  return rows_along<TrajectoryRow>(path, speed, dt, arrival);
+}
+
+std::vector<SpatialTrajectoryRow> spatial_trajectory_rows(std::span<const SpatialPHQuintic<double>> path, double speed,
+                                                          double dt, std::optional<double> arrival) {
+  return rows_along<SpatialTrajectoryRow>(path, speed, dt, arrival);
+}
+
 std::string trajectory_csv(std::span<const PHQuintic<double>> path, double speed, double dt,
                            std::optional<double> arrival) {
   std::string out = "time,s,x,y,heading_deg,curvature\n";
-  for (const TrajectoryRow& r : trajectory_rows(path, speed, dt, arrival)) {
-    out += shortest_decimal(r.time);
-    for (double v : {r.s, r.x, r.y, r.heading_deg, r.curvature}) {
-      out += ',';
-      out += shortest_decimal(v);
-    }
-    out += '\n';
-  }
+  for (const TrajectoryRow& r : trajectory_rows(path, speed, dt, arrival))
+    append_line(out, {r.time, r.s, r.x, r.y, r.heading_deg, r.curvature});
+  return out;
+}
+
+std::string trajectory_csv(std::span<const SpatialPHQuintic<double>> path, double speed, double dt,
+                           std::optional<double> arrival) {
+  std::string out = "time,s,x,y,z,heading_deg,climb_deg,curvature\n";
+  for (const SpatialTrajectoryRow& r : spatial_trajectory_rows(path, speed, dt, arrival))
+    append_line(out, {r.time, r.s, r.x, r.y, r.z, r.heading_deg, r.climb_deg, r.curvature});
   return out;
 }
 
