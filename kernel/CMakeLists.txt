@@ -13,7 +13,9 @@ add_library(phplan_kernel STATIC
   ph_chain.cpp
   spatial_certificates.cpp
   spatial_hermite.cpp
-  spatial_chain.cpp)
+  spatial_chain.cpp
+  spatial_clearance.cpp
+  spatial_separation.cpp)
 add_library(phplan::kernel ALIAS phplan_kernel)
 # Position-independent: it is linked into the Python module (and may be into users' shared
 # libraries).
@@ -27,6 +29,8 @@ target_compile_options(phplan_kernel PUBLIC -frounding-math)
 target_compile_features(phplan_kernel PUBLIC cxx_std_20)
 install(TARGETS phplan_kernel EXPORT phplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The public surface (docs/library.md). real_roots.h, nonnegativity.h, curve_piece.h, offset.h,
-# curvature_limit.h and chain_combine.h are internals of the certificates and stay private.
+# curvature_limit.h, chain_combine.h, zone_distance.h and clearance_search.h are internals of
+# the certificates and stay private.
 phplan_public_headers(number.h bernstein.h ph_quintic.h zone.h hermite.h measures.h dubins.h certificates.h ph_chain.h
-                      spatial_ph_quintic.h spatial_certificates.h spatial_hermite.h spatial_chain.h)
+                      spatial_ph_quintic.h spatial_certificates.h spatial_hermite.h spatial_chain.h prism.h
+                      spatial_clearance.h spatial_separation.h)

@@ -5,9 +5,11 @@
 // polynomials. The one CGAL translation unit of the kernel: exact point-in-polygon predicates
 // (interval filter first, exact rationals when it is uncertain).
 #include "certificates.h"
+#include "clearance_search.h"
 #include "curve_piece.h"
 #include "nonnegativity.h"
 #include "real_roots.h"
+#include "zone_distance.h"
 
 #include <CGAL/FPU.h>
 #include <CGAL/Simple_cartesian.h>
@@ -19,7 +21,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <queue>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -31,8 +32,6 @@ using CI = Complex<Interval>;
 using IntervalKernel = CGAL::Simple_cartesian<Interval>;
 using ExactKernel = CGAL::Simple_cartesian<Rational>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Nodes spent separating the enclosure from the margin before the exact decision takes over.
-constexpr long kDecisionBudget = 2000;
 // The narrowest enclosure asked for, in ulps of the coordinates' magnitude.
 constexpr double kUlpsOfMagnitude = 64;
 // Halvings of a piece the exact decision may need before it reports `undecided`.
@@ -61,7 +60,9 @@ std::vector<typename K::Point_2> kernel_polygon(const std::vector<Complex<double
   return poly;
 }
 
-struct ZoneGeometry {
+}  // namespace
+
+struct PlanarZoneDistance::Geometry {
   bool disc = false;
   Complex<double> centre;
   double radius = 0;
@@ -70,6 +71,10 @@ struct ZoneGeometry {
   std::array<double, 4> box;
   std::vector<IntervalKernel::Point_2> interval_polygon;  // the vertices for CGAL's interval filter
 };
+
+namespace {
+
+using ZoneGeometry = PlanarZoneDistance::Geometry;
 
 ZoneGeometry prepare(const Zone& zone) {
   ZoneGeometry g;
@@ -192,84 +197,67 @@ double depth_upper(const CurvePiece& piece, const ZoneGeometry& z) {
   return upper_sqrt(best2);
 }
 
-struct Evaluator {
-  const PHQuintic<double>& curve;
-  std::vector<ZoneGeometry> zones;
-  std::optional<std::array<Bernstein<Rational>, 2>> exact_xy;  // built on first use
-
-  Complex<Rational> exact_point(double t) {
-    if (!exact_xy) exact_xy = curve.convert<Rational>().coordinates();
-    const Rational r(t);
-    return {(*exact_xy)[0](r), (*exact_xy)[1](r)};
-  }
-
-  // Upper bound of the signed distance from r(t) to the zone, q enclosing r(t). Outside a
-  // polygon, edges farther (by boxes) than cap are skipped.
-  double distance_upper(const CI& q, double t, const ZoneGeometry& z, double cap) {
-    if (z.disc) return (sqrt_of(norm2(q - interval_point(z.centre))) - Interval(z.radius)).sup();
-    const std::array<double, 4> qb{q.re.inf(), q.im.inf(), q.re.sup(), q.im.sup()};
-    if (box_distance2(qb, z.box) == 0 && point_inside(z, q, [&] { return exact_point(t); })) {
-      // In the closed polygon: minus a lower bound of the distance to the boundary.
-      double depth = kInf;
-      for (const Segment& s : z.edges) {
-        const double gap = box_gap(qb, s.box);
-        if (gap < depth) depth = std::min(depth, std::max(gap, segment_distance_lower(q, s)));
-      }
-      return 0.0 - depth;
-    }
-    double best = kInf;
+// Upper bound of the signed distance from (every point of) q to the zone; exact_q gives the
+// point q encloses when rounding cannot place it. Outside a polygon, edges farther (by boxes)
+// than cap are skipped.
+double distance_upper(const ZoneGeometry& z, const CI& q, const ExactPoint& exact_q, double cap) {
+  if (z.disc) return (sqrt_of(norm2(q - interval_point(z.centre))) - Interval(z.radius)).sup();
+  const std::array<double, 4> qb{q.re.inf(), q.im.inf(), q.re.sup(), q.im.sup()};
+  if (box_distance2(qb, z.box) == 0 && point_inside(z, q, exact_q)) {
+    // In the closed polygon: minus a lower bound of the distance to the boundary.
+    double depth = kInf;
     for (const Segment& s : z.edges) {
-      const double limit = std::min(best, cap);  // its square rounds up: the test stays valid
-      if (limit > 0 && box_distance2(qb, s.box) < limit * limit) best = std::min(best, upper_sqrt(segment_distance2_upper(q, s)));
+      const double gap = box_gap(qb, s.box);
+      if (gap < depth) depth = std::min(depth, std::max(gap, segment_distance_lower(q, s)));
     }
-    return best;
+    return 0.0 - depth;
   }
+  double best = kInf;
+  for (const Segment& s : z.edges) {
+    const double limit = std::min(best, cap);  // its square rounds up: the test stays valid
+    if (limit > 0 && box_distance2(qb, s.box) < limit * limit) best = std::min(best, upper_sqrt(segment_distance2_upper(q, s)));
+  }
+  return best;
+}
 
-  // Lower bound of the signed distance from the piece to the zone; a zone or edge whose box is
-  // outside the piece's box and at least cap away counts as its box distance.
-  double piece_lower(const CurvePiece& piece, const ZoneGeometry& z, double cap) {
-    const std::array<double, 4> pb = piece.box();
-    const double zone_gap = box_gap(pb, z.box);
-    if (zone_gap > 0 && zone_gap >= cap) return zone_gap;
-    if (z.disc) {
-      // min |q - c| over the hull (by the axis from the centre towards the piece) minus R.
-      const CI u = interval_point(piece.centre() - z.centre);
-      const Interval len = sqrt_of(norm2(u));
-      double nearest = 0;
-      if (len.inf() > 0)
-        nearest = std::max(0.0, ((Interval(piece.support(u).first) - dot(interval_point(z.centre), u)) / len).inf());
-      return (Interval(nearest) - Interval(z.radius)).inf();
-    }
-    double boundary_gap = kInf;
-    for (const Segment& s : z.edges) {
-      const double gap = box_gap(pb, s.box);
-      boundary_gap = std::min(boundary_gap, gap > 0 && gap >= cap ? gap : std::max(gap, segment_lower(piece, s)));
-    }
-    // A hull that meets no edge lies wholly outside or wholly inside.
-    if (boundary_gap > 0 && (zone_gap > 0 || !point_inside(z, piece.p[0], [&] { return exact_point(piece.a); })))
-      return boundary_gap;
-    return -depth_upper(piece, z);
+// Lower bound of the signed distance from the piece to the zone; a zone or edge whose box is
+// outside the piece's box and at least cap away counts as its box distance.
+double piece_lower(const ZoneGeometry& z, const CurvePiece& piece, const ExactPoint& exact_start, double cap) {
+  const std::array<double, 4> pb = piece.box();
+  const double zone_gap = box_gap(pb, z.box);
+  if (zone_gap > 0 && zone_gap >= cap) return zone_gap;
+  if (z.disc) {
+    // min |q - c| over the hull (by the axis from the centre towards the piece) minus R.
+    const CI u = interval_point(piece.centre() - z.centre);
+    const Interval len = sqrt_of(norm2(u));
+    double nearest = 0;
+    if (len.inf() > 0)
+      nearest = std::max(0.0, ((Interval(piece.support(u).first) - dot(interval_point(z.centre), u)) / len).inf());
+    return (Interval(nearest) - Interval(z.radius)).inf();
   }
-};
+  double boundary_gap = kInf;
+  for (const Segment& s : z.edges) {
+    const double gap = box_gap(pb, s.box);
+    boundary_gap = std::min(boundary_gap, gap > 0 && gap >= cap ? gap : std::max(gap, segment_lower(piece, s)));
+  }
+  // A hull that meets no edge lies wholly outside or wholly inside.
+  if (boundary_gap > 0 && (zone_gap > 0 || !point_inside(z, piece.p[0], exact_start))) return boundary_gap;
+  return -depth_upper(piece, z);
+}
+
+// The exact point of xy at the binary64 parameter t.
+Complex<Rational> point_of(const ExactXY& xy, double t) {
+  const Rational r(t);
+  return {xy[0](r), xy[1](r)};
+}
 
 // ---- The exact decision: signed distance >= d on a piece, for one zone --------------------
 
-enum class Outcome { holds, fails, undecided };
-// A parameter where the signed distance is proven below the margin: t itself, or the exact
-// rational `exact` when no binary64 near it shows the violation (t is then its rounding).
-struct Violation {
-  double t;
-  std::optional<Rational> exact;
-  Rational parameter() const { return exact ? *exact : Rational(t); }
-};
-struct Decision {
-  Outcome outcome;
-  std::optional<Violation> violation;
-};
+using Outcome = ClearanceOutcome;
+using Violation = ClearanceViolation;
+using Decision = ClearanceDecision;
 const Decision kHolds{Outcome::holds, std::nullopt};
 const Decision kUndecided{Outcome::undecided, std::nullopt};
-
-using ExactXY = std::array<Bernstein<Rational>, 2>;
 
 Bernstein<Rational> squared_distance_minus(const ExactXY& xy, const Complex<double>& c, const Rational& r2) {
   const Bernstein<Rational> dx = xy[0] - Bernstein<Rational>::constant(Rational(c.re));
@@ -361,19 +349,30 @@ struct ExactDecider {
   double d;
   ExactXY whole;  // exact coordinates on [0, 1]
   ClearanceCertificate& cert;
+  // For a spatial curve's projection (decide_lifted_clearance): z - level on [0, 1], the
+  // vertical offset from the zone's footprint lifted to that level; the distances decided are
+  // then 3D ones, to the footprint's boundary at that level.
+  std::optional<Bernstein<Rational>> lift = std::nullopt;
 
   ExactXY on(double a, double b) const {
     return {whole[0].restrict(Rational(a), Rational(b)), whole[1].restrict(Rational(a), Rational(b))};
   }
   Complex<Rational> point(const Rational& t) const { return {whole[0](t), whole[1](t)}; }
+  // The squared lift on [a, b] (on [0, 1] when whole), if any.
+  std::optional<Bernstein<Rational>> lift2(double a, double b, bool whole_curve) const {
+    if (!lift) return std::nullopt;
+    const Bernstein<Rational> w = whole_curve ? *lift : lift->restrict(Rational(a), Rational(b));
+    return w * w;
+  }
 
-  // Filtered proof that make(x, y) >= 0 on the dyadic interval [a, b] (see dyadic_runs):
+  // Filtered proof that make(x, y, w^2) >= 0 on the dyadic interval [a, b] (see dyadic_runs):
   // enclosures of the exact polynomial on each piece (exact restriction, then rounding
   // outward), exact decision where they fail.
   template <class Make>
   NonnegativityResult prove(double a, double b, const Make& make) {
-    const auto interval_on = [&](double s, double t) { return make(on(s, t)).template convert<Interval>(); };
-    NonnegativityResult r = prove_nonnegative(interval_on(a, b), [&] { return make(whole); }, a, b, interval_on);
+    const auto interval_on = [&](double s, double t) { return make(on(s, t), lift2(s, t, false)).template convert<Interval>(); };
+    NonnegativityResult r =
+        prove_nonnegative(interval_on(a, b), [&] { return make(whole, lift2(0, 1, true)); }, a, b, interval_on);
     cert.nodes += r.nodes;
     cert.exact_fallback = true;
     return r;
@@ -386,27 +385,40 @@ struct ExactDecider {
     const NonnegativityResult r = prove(a, b, make);
     return r.holds ? kHolds : Decision{Outcome::fails, violation_of(r)};
   }
+  using Lift2 = std::optional<Bernstein<Rational>>;
+  static Bernstein<Rational> plus(Bernstein<Rational> f, const Lift2& w2) { return w2 ? f + *w2 : f; }
 
-  // sd >= d for a disc: |r - c|^2 - (R + d)^2 >= 0.
+  // sd >= d for a disc: |r - c|^2 - (R + d)^2 >= 0. Lifted, for r outside the disc:
+  // (|r - c| - R)^2 + w^2 >= d^2, i.e. G = |r - c|^2 - R^2 - d^2 + w^2 >= 0 and
+  // G^2 - 4 R^2 (d^2 - w^2) >= 0 (docs/math.md).
   Decision disc(double a, double b, const ZoneGeometry& z) {
     const Rational rr = Rational(z.radius) + Rational(d);
-    return decide(a, b, [&](const ExactXY& xy) { return squared_distance_minus(xy, z.centre, rr * rr); });
+    if (!lift) return decide(a, b, [&](const ExactXY& xy, const Lift2&) { return squared_distance_minus(xy, z.centre, rr * rr); });
+    const Rational r2 = Rational(z.radius) * Rational(z.radius), d2 = Rational(d) * Rational(d);
+    const auto g = [&](const ExactXY& xy, const Lift2& w2) { return squared_distance_minus(xy, z.centre, r2 + d2) + *w2; };
+    if (const Decision first = decide(a, b, g); first.outcome != Outcome::holds) return first;
+    return decide(a, b, [&](const ExactXY& xy, const Lift2& w2) {
+      const Bernstein<Rational> gv = g(xy, w2);
+      return gv * gv - Rational(4) * r2 * (Bernstein<Rational>::constant(d2) - *w2);
+    });
   }
 
   // dist(r, segment) >= d on [a, b] (d > 0). Where the projection onto the edge's line
   // certainly falls before a, after b, or inside, the distance is |r - a|, |r - b| or |H| / |e|,
   // each a polynomial condition. Where it straddles an end, both conditions together are
   // sufficient; failing them, the piece is halved (and left undecided past a depth cap).
+  // Lifted, w^2 adds to each squared distance.
   Decision segment(double a, double b, const Segment& s, int depth = 0) {
     const auto [lmin, lmax] = edge_frame(on(a, b), s)[0].range();
     const Rational len2 = squared_length(s), d2 = Rational(d) * Rational(d);
     const auto vertex = [&](const Complex<double>& v) {
-      return decide(a, b, [&](const ExactXY& p) { return squared_distance_minus(p, v, d2); });
+      return decide(a, b, [&](const ExactXY& p, const Lift2& w2) { return plus(squared_distance_minus(p, v, d2), w2); });
     };
     const auto interior = [&] {
-      return decide(a, b, [&](const ExactXY& p) {
+      return decide(a, b, [&](const ExactXY& p, const Lift2& w2) {
         const auto f = edge_frame(p, s);
-        return f[1] * f[1] - Bernstein<Rational>::constant(d2 * len2);
+        const Bernstein<Rational> h = f[1] * f[1] - Bernstein<Rational>::constant(d2 * len2);
+        return w2 ? h + len2 * *w2 : h;
       });
     };
     if (lmax < 0) return vertex(s.a);
@@ -416,6 +428,18 @@ struct ExactDecider {
         (lmax < len2 || vertex(s.b).outcome == Outcome::holds))
       return kHolds;
     return halved(a, b, depth, [&](double s0, double s1, int k) { return segment(s0, s1, s, k); });
+  }
+
+  // dist(r, every edge whose gap to the hull may be below d) >= d on [a, b].
+  Decision edges(double a, double b, const ZoneGeometry& z, const CurvePiece& hull) {
+    bool undecided = false;
+    for (const Segment& s : z.edges) {
+      if (edge_gap(hull, s) >= d) continue;
+      const Decision r = segment(a, b, s);
+      if (r.outcome == Outcome::fails) return r;
+      undecided = undecided || r.outcome == Outcome::undecided;
+    }
+    return undecided ? kUndecided : kHolds;
   }
 
   // The halves of [a, b] decided by `half`: fails if either fails, holds if both hold.
@@ -476,7 +500,8 @@ struct ExactDecider {
     // Positive on the inner side of edge k, on the piece.
     const auto inner = [&](std::size_t k) { return Rational(poly.orientation) * edge_frame(xy, z.edges[k])[1]; };
     const auto half_plane = [&](std::size_t k) -> ModelVerdict {
-      const NonnegativityResult r = prove(a, b, [&](const ExactXY& p) { return outward * edge_frame(p, z.edges[k])[1]; });
+      const NonnegativityResult r =
+          prove(a, b, [&](const ExactXY& p, const Lift2&) { return outward * edge_frame(p, z.edges[k])[1]; });
       if (r.holds) return {ModelVerdict::kNever, {}};
       return {ModelVerdict::kEnters, violation_of(r)};
     };
@@ -517,17 +542,14 @@ struct Node {
   bool operator<(const Node& o) const { return lower > o.lower; }  // min-heap
 };
 
-// The pieces' union as few dyadic intervals [k 2^-j, (k + 1) 2^-j] as possible: at a tangency
-// the pieces left for the exact decision cluster, many and small, and are best decided
-// together. Dyadic, because prove_nonnegative halves at 0.5 (a + b) and needs that to be the
-// exact midpoint (it is, down to the last representable halving). The pieces are themselves
-// dyadic (halvings of [0, 1]).
-std::vector<std::pair<double, double>> dyadic_runs(std::vector<Node> pieces) {
-  std::sort(pieces.begin(), pieces.end(), [](const Node& x, const Node& y) { return x.piece.a < y.piece.a; });
+}  // namespace
+
+std::vector<std::pair<double, double>> dyadic_runs(std::vector<std::pair<double, double>> pieces) {
+  std::sort(pieces.begin(), pieces.end());
   std::vector<std::pair<double, double>> out;
   for (std::size_t i = 0; i < pieces.size();) {
-    double a = pieces[i].piece.a, b = pieces[i].piece.b;
-    for (++i; i < pieces.size() && pieces[i].piece.a == b; ++i) b = pieces[i].piece.b;
+    double a = pieces[i].first, b = pieces[i].second;
+    for (++i; i < pieces.size() && pieces[i].first == b; ++i) b = pieces[i].second;
     while (a < b) {
       double size = 1;  // the largest power of two that a is a multiple of and that fits
       while (std::fmod(a, size) != 0 || a + size > b) size *= 0.5;
@@ -538,7 +560,61 @@ std::vector<std::pair<double, double>> dyadic_runs(std::vector<Node> pieces) {
   return out;
 }
 
-}  // namespace
+PlanarZoneDistance::PlanarZoneDistance(const Zone& zone) : g_(std::make_shared<const Geometry>(prepare(zone))) {}
+const std::array<double, 4>& PlanarZoneDistance::box() const { return g_->box; }
+double PlanarZoneDistance::upper(const Complex<Interval>& q, const ExactPoint& exact_q, double cap) const {
+  return distance_upper(*g_, q, exact_q, cap);
+}
+double PlanarZoneDistance::lower(const CurvePiece& piece, const ExactPoint& exact_start, double cap) const {
+  return piece_lower(*g_, piece, exact_start, cap);
+}
+bool PlanarZoneDistance::contains(const Complex<Rational>& q) const {
+  if (g_->disc) {
+    const Rational dx = q.re - Rational(g_->centre.re), dy = q.im - Rational(g_->centre.im), r(g_->radius);
+    return dx * dx + dy * dy <= r * r;
+  }
+  return ExactPolygon(*g_).side(q) != CGAL::ON_UNBOUNDED_SIDE;
+}
+std::optional<Rational> PlanarZoneDistance::boundary_distance2(const Complex<Rational>& q) const {
+  if (g_->disc) return std::nullopt;
+  std::optional<Rational> best;
+  for (const Segment& s : g_->edges) {
+    const Rational ax(s.a.re), ay(s.a.im), ex = Rational(s.b.re) - ax, ey = Rational(s.b.im) - ay;
+    const Rational qx = q.re - ax, qy = q.im - ay, len2 = ex * ex + ey * ey, along = qx * ex + qy * ey;
+    Rational d2;
+    if (along <= 0 || len2 == 0) d2 = qx * qx + qy * qy;
+    else if (along >= len2) d2 = (qx - ex) * (qx - ex) + (qy - ey) * (qy - ey);
+    else d2 = (qx * ey - qy * ex) * (qx * ey - qy * ex) / len2;
+    if (!best || d2 < *best) best = d2;
+  }
+  return best;
+}
+
+ClearanceDecision decide_lifted_clearance(const ExactXY& xy, const Bernstein<Rational>& lift, double a, double b,
+                                          const PlanarZoneDistance& zone, double d, ClearanceCertificate& cert) {
+  const ZoneGeometry& z = zone.geometry();
+  ExactDecider exact{d, xy, cert, lift};
+  if (z.disc) return exact.disc(a, b, z);
+  return exact.edges(a, b, z, hull_of(exact.on(a, b), a, b));
+}
+
+ClearanceDecision decide_planar_clearance(const ExactXY& xy, double a, double b, const PlanarZoneDistance& zone,
+                                          double d, ClearanceCertificate& cert) {
+  const ZoneGeometry& z = zone.geometry();
+  ExactDecider exact{d, xy, cert};
+  const CurvePiece piece = hull_of(exact.on(a, b), a, b);
+  if (piece_lower(z, piece, [&] { return exact.point(Rational(a)); }, d) >= d) return kHolds;
+  if (z.disc) return exact.disc(a, b, z);
+  if (d == 0) return exact.stays_outside(a, b, z, ExactPolygon(z));
+  // dist(r, boundary) >= d > 0 on the piece keeps it on one side of the boundary, the side
+  // r(a) is on (in the planar certificate always the outside: r(a) was evaluated and had an
+  // upper bound >= d > 0, which no point of a polygon has; not so for a spatial curve's
+  // projection, which may fly over the zone).
+  const ExactPolygon poly(z);
+  if (poly.side(exact.point(Rational(a))) != CGAL::ON_UNBOUNDED_SIDE)
+    return {Outcome::fails, Violation{a, std::nullopt}};
+  return exact.edges(a, b, z, piece);
+}
 
 ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span<const Zone> zones,
                                        double required, double tolerance) {
@@ -551,20 +627,24 @@ ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span
     return cert;
   }
   CGAL::Protect_FPU_rounding<true> upward;
-  Evaluator ev{curve, {}, std::nullopt};
-  for (const Zone& z : zones) ev.zones.push_back(prepare(z));
-
-  double ub = kInf;
-  double ub_t = 0;
+  std::vector<PlanarZoneDistance> planar(zones.begin(), zones.end());
+  std::optional<ExactXY> exact_xy;  // built on first use
+  const auto exact_at = [&](double t) {
+    return [&exact_xy, &curve, t] {
+      if (!exact_xy) exact_xy = curve.convert<Rational>().coordinates();
+      return point_of(*exact_xy, t);
+    };
+  };
+  ClearanceUpper best{kInf};
   const auto evaluate = [&](const CI& q, double t) {
-    for (std::size_t k = 0; k < ev.zones.size(); ++k) {
-      const double d = ev.distance_upper(q, t, ev.zones[k], ub);
-      if (d < ub) { ub = d; ub_t = t; cert.nearest_zone = static_cast<int>(k); }
+    for (std::size_t k = 0; k < planar.size(); ++k) {
+      const double d = planar[k].upper(q, exact_at(t), best.value);
+      if (d < best.value) best = {d, t, static_cast<int>(k)};
     }
   };
-  const auto lower_of = [&](const CurvePiece& p) {
+  const auto lower_of = [&](const CurvePiece& p, double cap) {
     double lb = kInf;
-    for (const ZoneGeometry& z : ev.zones) lb = std::min(lb, ev.piece_lower(p, z, ub));
+    for (const PlanarZoneDistance& z : planar) lb = std::min(lb, z.lower(p, exact_at(p.a), cap));
     return lb;
   };
 
@@ -573,99 +653,19 @@ ClearanceCertificate certify_clearance(const PHQuintic<double>& curve, std::span
   // few of their ulps (at 1e12 one ulp is 1.2e-4), so ask for no less.
   double magnitude = 0;
   for (double v : root.box()) magnitude = std::max(magnitude, std::abs(v));
-  for (const ZoneGeometry& z : ev.zones) for (double v : z.box) magnitude = std::max(magnitude, std::abs(v));
+  for (const PlanarZoneDistance& z : planar) for (double v : z.box()) magnitude = std::max(magnitude, std::abs(v));
   tolerance = std::max(tolerance, kUlpsOfMagnitude * std::numeric_limits<double>::epsilon() * magnitude);
   evaluate(root.p[0], 0);
   evaluate(root.p[5], 1);
-  std::priority_queue<Node> open;
-  std::vector<Node> settled;  // pieces that need no further refinement
-  open.push({lower_of(root), root});
-  while (!open.empty()) {
-    Node n = open.top();
-    if (n.lower >= ub - tolerance) break;
-    open.pop();
-    ++cert.nodes;
-    const double mid = 0.5 * (n.piece.a + n.piece.b);
-    if (!(mid > n.piece.a && mid < n.piece.b)) { settled.push_back(n); continue; }
-    auto [left, right] = n.piece.split();
-    evaluate(right.p[0], mid);
-    for (CurvePiece* c : {&left, &right}) {
-      const double lb = std::max(n.lower, lower_of(*c));
-      if (lb >= ub - tolerance) settled.push_back({lb, *c});
-      else open.push({lb, *c});
-    }
-  }
-  double lb = ub;
-  if (!open.empty()) lb = std::min(lb, open.top().lower);
-  for (const Node& n : settled) lb = std::min(lb, n.lower);
-  cert.lower = lb;
-  cert.upper = ub;
+  const auto pending = clearance_branch_and_bound(root, required, tolerance, best, cert, lower_of,
+                                                  [&](const CurvePiece& p) { evaluate(p.p[0], p.a); });
+  if (pending.empty()) return cert;
 
-  if (lb >= required) { cert.certified = true; return cert; }
-  if (ub < required) { cert.witness_t = ub_t; return cert; }
-
-  // The enclosure straddles the margin. Refine only the pieces whose lower bound is below it,
-  // until they all clear it, a point below it turns up, or the budget is spent; what is left
-  // is decided exactly, piece by piece and zone by zone.
-  std::vector<Node> pending, work = std::move(settled);
-  while (!open.empty()) { work.push_back(open.top()); open.pop(); }
-  for (long budget = kDecisionBudget; !work.empty();) {
-    Node n = std::move(work.back());
-    work.pop_back();
-    if (n.lower >= required) continue;
-    const double mid = 0.5 * (n.piece.a + n.piece.b);
-    if (budget-- <= 0 || !(mid > n.piece.a && mid < n.piece.b)) { pending.push_back(n); continue; }
-    ++cert.nodes;
-    auto [left, right] = n.piece.split();
-    evaluate(right.p[0], mid);
-    if (ub < required) {
-      cert.upper = ub;
-      cert.witness_t = ub_t;
-      return cert;
-    }
-    for (CurvePiece* c : {&left, &right}) work.push_back({std::max(n.lower, lower_of(*c)), *c});
-  }
-  if (pending.empty()) {
-    cert.certified = true;
-    cert.lower = std::max(cert.lower, required);
-    return cert;
-  }
-  const auto xy = curve.convert<Rational>().coordinates();
-  ExactDecider exact{required, {xy[0], xy[1]}, cert};
-  bool undecided = false;
-  for (const auto& [a, b] : dyadic_runs(std::move(pending))) {
-    const CurvePiece piece = hull_of(exact.on(a, b), a, b);
-    for (std::size_t k = 0; k < ev.zones.size(); ++k) {
-      const ZoneGeometry& z = ev.zones[k];
-      if (ev.piece_lower(piece, z, required) >= required) continue;
-      std::vector<Decision> decisions;
-      if (z.disc) {
-        decisions.push_back(exact.disc(a, b, z));
-      } else if (required == 0) {
-        decisions.push_back(exact.stays_outside(a, b, z, ExactPolygon(z)));
-      } else {
-        // dist(r, boundary) >= required > 0 on the piece keeps it on one side of the boundary,
-        // and that is the outside: every evaluated point, r(a) among them, had an upper bound
-        // >= required > 0, which no point of a polygon has.
-        for (const Segment& s : z.edges)
-          if (edge_gap(piece, s) < required) decisions.push_back(exact.segment(a, b, s));
-      }
-      for (const Decision& d : decisions) {
-        if (d.outcome == Outcome::fails) {
-          cert.witness_t = d.violation->t;  // proves min clearance < required
-          if (d.violation->exact) cert.witness_exact = d.violation->exact->get_str();
-          cert.upper = std::min(cert.upper, required);
-          cert.nearest_zone = static_cast<int>(k);
-          return cert;
-        }
-        undecided = undecided || d.outcome == Outcome::undecided;
-      }
-    }
-  }
-  if (!undecided) {
-    cert.certified = true;
-    cert.lower = std::max(cert.lower, required);
-  }
+  // What is left is decided exactly, piece by piece and zone by zone.
+  if (!exact_xy) exact_xy = curve.convert<Rational>().coordinates();
+  decide_pending(pending, planar.size(), cert, [&](std::size_t k, double a, double b) {
+    return decide_planar_clearance(*exact_xy, a, b, planar[k], required, cert);
+  });
   return cert;
 }
 

@@ -43,15 +43,21 @@ struct CurvePiece {
 
   // The halves at the parameter midpoint (de Casteljau at 1/2, exact split point).
   std::pair<CurvePiece, CurvePiece> split() const {
-    std::array<Complex<Interval>, 6> q = p;
-    CurvePiece left{a, 0.5 * (a + b), {}}, right{0.5 * (a + b), b, {}};
+    auto [l, r] = halves(p);
+    return {CurvePiece{a, 0.5 * (a + b), l}, CurvePiece{0.5 * (a + b), b, r}};
+  }
+
+  // De Casteljau at 1/2 on any control values (interval points or interval numbers).
+  template <class P>
+  static std::pair<std::array<P, 6>, std::array<P, 6>> halves(std::array<P, 6> q) {
+    std::array<P, 6> left, right;
     const Interval half(0.5);
-    left.p[0] = q[0];
-    right.p[5] = q[5];
+    left[0] = q[0];
+    right[5] = q[5];
     for (int r = 1; r <= 5; ++r) {
       for (int i = 0; i + r <= 5; ++i) q[i] = half * (q[i] + q[i + 1]);
-      left.p[r] = q[0];
-      right.p[5 - r] = q[5 - r];
+      left[r] = q[0];
+      right[5 - r] = q[5 - r];
     }
     return {left, right};
   }

@@ -43,15 +43,17 @@ double exact_arc_length(const PHQuintic<double>& curve) {
   return round_to_nearest(curve.convert<Rational>().arc_length());
 }
 
-ArcLengthInverse::ArcLengthInverse(const PHQuintic<double>& curve) {
-  const PHQuintic<Rational> exact = curve.convert<Rational>();
-  const std::vector<Rational> a = exact.arc_length_polynomial().to_power();
+ArcLengthInverse::ArcLengthInverse(const PHQuintic<double>& curve)
+    : ArcLengthInverse(curve.convert<Rational>().arc_length_polynomial()) {}
+
+ArcLengthInverse::ArcLengthInverse(const Bernstein<Rational>& arc_length) {
+  const std::vector<Rational> a = arc_length.to_power();
   for (std::size_t i = 0; i < power_.size(); ++i) {
     const double hi = a[i].get_d();
     power_[i] = {hi, Rational(a[i] - Rational(hi)).get_d()};
   }
   for (std::size_t i = 0; i < speed_.size(); ++i) speed_[i] = Rational((i + 1) * a[i + 1]).get_d();
-  length_ = round_to_nearest(exact.arc_length());
+  length_ = round_to_nearest(arc_length[arc_length.degree()]);
 }
 
 // Compensated Horner (error-free products by fma, sums by TwoSum), then the subtraction of s.

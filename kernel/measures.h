@@ -16,6 +16,9 @@ namespace phplan {
 class ArcLengthInverse {
  public:
   explicit ArcLengthInverse(const PHQuintic<double>& curve);
+  // From the exact arc-length polynomial s(t) of any PH curve (degree 5, s(0) = 0), e.g. a
+  // spatial PH quintic's.
+  explicit ArcLengthInverse(const Bernstein<Rational>& arc_length);
   double operator()(double s) const;  // throws std::invalid_argument outside [0, L]
   double length() const { return length_; }  // L rounded to nearest
 

@@ -11,4 +11,6 @@ phplan_test(kernel_tests
   spatial_certificates_test.cpp
   spatial_hermite_test.cpp
   spatial_chain_test.cpp
+  spatial_clearance_test.cpp
+  spatial_separation_test.cpp
   LIBS phplan_kernel)
