@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace phplan::oracle {
@@ -37,6 +38,65 @@ OracleSpatialCurve::OracleSpatialCurve(const SpatialPHQuintic<double>& c) {
     A_[i] = {q.a, q.x, q.y, q.z};
   }
   p0_ = {c.start().x, c.start().y, c.start().z};
+  // A(t) per component in the power basis; r' and sigma from products of those quadratics,
+  // integrated term by term.
+  std::array<std::array<Mp, 3>, 4> p;
+  for (int k = 0; k < 4; ++k)
+    p[k] = {Mp(A_[0][k]), Mp(2) * (Mp(A_[1][k]) - Mp(A_[0][k])), Mp(A_[0][k]) - Mp(2) * Mp(A_[1][k]) + Mp(A_[2][k])};
+  const auto aa = times(p[0], p[0]), xx = times(p[1], p[1]), yy = times(p[2], p[2]), zz = times(p[3], p[3]);
+  const auto az = times(p[0], p[3]), xy = times(p[1], p[2]), xz = times(p[1], p[3]), ay = times(p[0], p[2]);
+  for (int c3 = 0; c3 < 3; ++c3) r_[c3][0] = Mp(p0_[c3]);
+  s_[0] = Mp(0);
+  for (int j = 0; j < 5; ++j) {
+    r_[0][j + 1] = (aa[j] + xx[j] - yy[j] - zz[j]) / Mp(j + 1);
+    r_[1][j + 1] = Mp(2) * (az[j] + xy[j]) / Mp(j + 1);
+    r_[2][j + 1] = Mp(2) * (xz[j] - ay[j]) / Mp(j + 1);
+    s_[j + 1] = (aa[j] + xx[j] + yy[j] + zz[j]) / Mp(j + 1);
+  }
+  for (int j = 0; j < 6; ++j) {
+    for (int c3 = 0; c3 < 3; ++c3) rd_[c3][j] = r_[c3][j].to_double();
+    sd_[j] = s_[j].to_double();
+  }
+  length_d_ = arc_length().to_double();
+}
+
+namespace {
+template <class T, class C>
+T horner(const C& c, const T& t) {
+  T v = c[5];
+  for (int j = 4; j >= 0; --j) v = v * t + c[j];
+  return v;
+}
+}  // namespace
+
+MpV OracleSpatialCurve::point(const Mp& t) const { return {horner(r_[0], t), horner(r_[1], t), horner(r_[2], t)}; }
+std::array<double, 3> OracleSpatialCurve::point_d(double t) const {
+  return {horner(rd_[0], t), horner(rd_[1], t), horner(rd_[2], t)};
+}
+Mp OracleSpatialCurve::arc_length(const Mp& t) const { return horner(s_, t); }
+double OracleSpatialCurve::arc_length_d(double t) const { return horner(sd_, t); }
+
+Mp OracleSpatialCurve::parameter_at_arc_length(const Mp& s) const {
+  Mp lo(0), hi(1), t(parameter_at_arc_length_d(s.to_double()));
+  for (int it = 0; it < 400; ++it) {
+    const Mp f = arc_length(t) - s;
+    if (f < Mp(0)) lo = t; else hi = t;
+    const MpQ A = preimage(t);
+    const Mp slope = A.a * A.a + A.x * A.x + A.y * A.y + A.z * A.z;
+    Mp next = slope > Mp(0) ? t - f / slope : (lo + hi) / Mp(2);
+    if (!(next > lo && next < hi)) next = (lo + hi) / Mp(2);
+    if (abs(next - t) < Mp(1e-50) || hi - lo < Mp(1e-50)) return next;
+    t = next;
+  }
+  return t;
+}
+double OracleSpatialCurve::parameter_at_arc_length_d(double s) const {
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (arc_length_d(mid) < s) lo = mid; else hi = mid;
+  }
+  return 0.5 * (lo + hi);
 }
 
 MpQ OracleSpatialCurve::preimage(const Mp& t) const {
@@ -190,6 +250,107 @@ std::string OracleSpatialCurve::describe() const {
     for (int k = 0; k < 4; ++k) { put(A_[i][k]); os << (k < 3 ? ", " : "]"); }
   }
   return os.str();
+}
+
+// ---- clearance to prisms --------------------------------------------------------------------
+
+namespace {
+// dist(z, [floor, ceiling]) and the depth min(z - floor, ceiling - z) (either end may be
+// infinite: a missing floor or ceiling).
+template <class T>
+T interval_distance(const T& z, double floor, double ceiling) {
+  if (std::isfinite(floor) && z < T(floor)) return T(floor) - z;
+  if (std::isfinite(ceiling) && z > T(ceiling)) return z - T(ceiling);
+  return T(0);
+}
+template <class T>
+T interval_depth(const T& z, double floor, double ceiling, const T& cap) {
+  T depth = cap;
+  if (std::isfinite(floor) && z - T(floor) < depth) depth = z - T(floor);
+  if (std::isfinite(ceiling) && T(ceiling) - z < depth) depth = T(ceiling) - z;
+  return depth;
+}
+}  // namespace
+
+Mp prism_signed_distance(const MpV& q, const Prism& zone) {
+  const Mp planar = signed_distance(MpC(q.x, q.y), zone.footprint);  // dist outside, -depth inside
+  const Mp vertical = interval_distance(q.z, zone.altitude.floor, zone.altitude.ceiling);
+  const bool inside = planar <= Mp(0) && vertical == Mp(0);
+  if (!inside) return hypot(max(planar, Mp(0)), vertical);
+  return -interval_depth(q.z, zone.altitude.floor, zone.altitude.ceiling, -planar);
+}
+double prism_signed_distance_d(const std::array<double, 3>& q, const Prism& zone) {
+  const double planar = signed_distance_d({q[0], q[1]}, zone.footprint);
+  const double vertical = interval_distance(q[2], zone.altitude.floor, zone.altitude.ceiling);
+  if (!(planar <= 0 && vertical == 0)) return std::hypot(std::max(planar, 0.0), vertical);
+  return -interval_depth(q[2], zone.altitude.floor, zone.altitude.ceiling, -planar);
+}
+
+// As the planar clearance (mp_oracle.cpp): a uniform grid, then the grid refined 256-fold
+// around every sampled minimum that could be the least, each searched by golden section.
+Extremum spatial_clearance(const OracleSpatialCurve& c, const Prism& zone) {
+  const auto fd = [&](double t) { return prism_signed_distance_d(c.point_d(t), zone); };
+  const auto fm = [&](const Mp& t) { return prism_signed_distance(c.point(t), zone); };
+  std::vector<double> grid;
+  const int n = 4096;
+  for (int i = 0; i <= n; ++i) grid.push_back(static_cast<double>(i) / n);
+  const Extremum coarse = minimize_on_grid(grid, fd, fm);
+  std::vector<double> v(grid.size());
+  double best = std::numeric_limits<double>::infinity(), maxdiff = 0;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    v[i] = fd(grid[i]);
+    best = std::min(best, v[i]);
+    if (i > 0) maxdiff = std::max(maxdiff, std::abs(v[i] - v[i - 1]));
+  }
+  std::vector<double> refined = grid;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const bool lmin = (i == 0 || v[i] <= v[i - 1]) && (i + 1 == grid.size() || v[i] <= v[i + 1]);
+    if (!lmin || v[i] > best + 2 * maxdiff) continue;
+    const double a = grid[i == 0 ? 0 : i - 1], b = grid[std::min(i + 1, grid.size() - 1)];
+    for (int k = 1; k < 256; ++k) refined.push_back(a + (b - a) * k / 256);
+  }
+  std::sort(refined.begin(), refined.end());
+  refined.erase(std::unique(refined.begin(), refined.end()), refined.end());
+  const Extremum fine = minimize_on_grid(refined, fd, fm);
+  return fine.value < coarse.value ? fine : coarse;
+}
+Extremum min_spatial_clearance(const OracleSpatialCurve& c, std::span<const Prism> zones) {
+  Extremum best{Mp(0), Mp(0), -1};
+  for (std::size_t k = 0; k < zones.size(); ++k) {
+    Extremum e = spatial_clearance(c, zones[k]);
+    if (best.index < 0 || e.value < best.value) { best = e; best.index = static_cast<int>(k); }
+  }
+  return best;
+}
+Mp spatial_clearance_at(const OracleSpatialCurve& c, const Mp& t, std::span<const Prism> zones) {
+  const MpV p = c.point(t);
+  Mp best = prism_signed_distance(p, zones[0]);
+  for (const Prism& z : zones) best = min(best, prism_signed_distance(p, z));
+  return best;
+}
+
+// ---- separation -------------------------------------------------------------------------------
+
+Mp spatial_separation_at(const OracleSpatialCurve& a, const OracleSpatialCurve& b, const Mp& tau, double va, double vb) {
+  const MpV p = a.point(a.parameter_at_arc_length(min(Mp(va) * tau, a.arc_length())));
+  const MpV q = b.point(b.parameter_at_arc_length(min(Mp(vb) * tau, b.arc_length())));
+  const Mp dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
+  return sqrt(dx * dx + dy * dy + dz * dz);
+}
+Extremum min_spatial_separation(const OracleSpatialCurve& a, const OracleSpatialCurve& b, double va, double vb) {
+  const Mp horizon = min(a.arc_length() / Mp(va), b.arc_length() / Mp(vb));
+  const double hd = horizon.to_double();
+  std::vector<double> grid;
+  const int n = 4096;
+  for (int i = 0; i <= n; ++i) grid.push_back(hd * i / n);
+  return minimize_on_grid(
+      grid,
+      [&](double tau) {
+        const auto p = a.point_d(a.parameter_at_arc_length_d(std::min(va * tau, a.length_d())));
+        const auto q = b.point_d(b.parameter_at_arc_length_d(std::min(vb * tau, b.length_d())));
+        return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+      },
+      [&](const Mp& tau) { return spatial_separation_at(a, b, min(max(tau, Mp(0)), horizon), va, vb); });
 }
 
 }  // namespace phplan::oracle

@@ -7,7 +7,9 @@
 #include "mp_spatial_oracle.h"
 #include "oracle_test_util.h"
 #include "spatial_certificates.h"
+#include "spatial_clearance.h"
 #include "spatial_hermite.h"
+#include "spatial_separation.h"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +17,8 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <optional>
+#include <sstream>
 
 using namespace phplan;
 using namespace phplan::oracle;
@@ -136,7 +140,157 @@ void check_climb(FailureLog& log, const std::string& tag, const SpatialPHQuintic
   }
 }
 
+std::string opt(const std::optional<double>& x) { return x ? hexd(*x) : std::string("none"); }
+
+std::string describe_prisms(std::span<const Prism> zones) {
+  std::string s;
+  for (std::size_t k = 0; k < zones.size(); ++k)
+    s += "[" + std::to_string(k) + "] " + describe_zone(zones[k].footprint) + " z in [" + hexd(zones[k].altitude.floor) +
+         ", " + hexd(zones[k].altitude.ceiling) + "] ";
+  return s;
+}
+
+// The planar clearance checks (test_oracle_certificates.cpp) on the signed 3D distance.
+void check_spatial_clearance(FailureLog& log, const std::string& tag, const SpatialPHQuintic<double>& c,
+                             const OracleSpatialCurve& oc, const std::vector<Prism>& zones, const Extremum& E,
+                             double required) {
+  const auto gr = call_guarded<ClearanceCertificate>([&] { return certify_spatial_clearance(c, zones, required, kTol); });
+  const std::string head = tag + " curve " + oc.describe() + " zones " + describe_prisms(zones) + " required=" +
+                           hexd(required) + " | oracle clearance=" + E.value.str(25) + " at t=" + E.where.str(20) +
+                           " zone " + std::to_string(E.index);
+  if (!gr.ok()) { log.add("GUARD", head + " | " + gr.describe()); return; }
+  const ClearanceCertificate& r = gr.value;
+  log.checked();
+  const Mp& v = E.value;
+  const Mp err = Mp(kValueTol) * max(Mp(1), v);
+  std::ostringstream os;
+  os << head << " | got certified=" << r.certified << " lower=" << hexd(r.lower) << " upper=" << hexd(r.upper)
+     << " nearest_zone=" << r.nearest_zone << " witness_t=" << opt(r.witness_t) << " nodes=" << r.nodes
+     << " exact_fallback=" << r.exact_fallback;
+  const std::string ctx = os.str();
+  if (!(Mp(r.lower) <= v + err)) log.add("UNSOUND-LOWER", ctx);
+  if (!(Mp(r.upper) >= v - err)) log.add("UNSOUND-UPPER", ctx);
+  if (!(r.upper - r.lower <= kTol + 4 * ulp(r.upper))) log.add("WIDTH", ctx + " width=" + fmt(r.upper - r.lower));
+  const Mp gap = v - Mp(required);
+  if (abs(gap) > err) {
+    const bool holds = gap > Mp(0);
+    if (r.certified && !holds) log.add("UNSOUND-CERTIFIED", ctx);
+    if (!r.certified && holds) log.add("INCOMPLETE-NOT-CERTIFIED", ctx);
+    if (!holds && !r.certified && !r.witness_t) log.add("WITNESS-MISSING", ctx);
+  }
+  if (r.nearest_zone < 0 || r.nearest_zone >= static_cast<int>(zones.size())) {
+    log.add("NEAREST-ZONE-RANGE", ctx);
+  } else if (!(spatial_clearance(oc, zones[r.nearest_zone]).value <= Mp(r.upper) + err)) {
+    log.add("NEAREST-ZONE", ctx);
+  }
+  if (!r.certified && r.witness_t) {
+    const Mp at = r.witness_exact ? Mp(mpq_class(*r.witness_exact)) : Mp(*r.witness_t);
+    const Mp dw = spatial_clearance_at(oc, at, zones);
+    if (!(dw < Mp(required))) log.add("WITNESS-NOT-VIOLATING", ctx + " signed distance at witness=" + dw.str(25));
+  }
+}
+
+// Prisms near the curve: a random footprint (disc, convex or star polygon) around a point near
+// the projection of r(t0), and an altitude range that is unbounded, a ceiling, a floor or both,
+// placed about z(t0) so that the curve passes over, under, beside or through.
+std::vector<Prism> random_prisms_near(Rng& g, const OracleSpatialCurve& oc, int count) {
+  std::vector<Prism> zones;
+  const double inf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < count; ++k) {
+    const auto p = oc.point_d(g.uniform());
+    const auto off = g.in_box(1.2);
+    const Zone footprint = random_zone(g, {p[0] + off.re, p[1] + off.im}, g.uniform(0.1, 0.8));
+    const double lo = p[2] + g.uniform(-1.5, 1.0), hi = lo + g.uniform(0.2, 2.0);
+    const AltitudeRange ranges[4] = {{-inf, inf}, {-inf, hi}, {lo, inf}, {lo, hi}};
+    zones.push_back({footprint, ranges[g.integer(0, 3)]});
+  }
+  return zones;
+}
+
 }  // namespace
+
+TEST(OracleSpatialClearance, RandomPrisms) {
+  const std::uint64_t seed = base_seed(309);
+  FailureLog log("SpatialClearanceRandom");
+  const int n = scaled_count(60);
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const auto c = gentle_spatial(g);
+    const OracleSpatialCurve oc(c);
+    const std::vector<Prism> zones = random_prisms_near(g, oc, g.integer(1, 3));
+    const Extremum E = min_spatial_clearance(oc, zones);
+    const double required = E.value > Mp(1e-6) ? scaled(E.value, g.uniform(0.3, 1.7)) : g.uniform(0, 0.5);
+    check_spatial_clearance(log, case_tag(seed, i), c, oc, zones, E, required);
+  }
+  log.finish();
+}
+
+// Margins within 1e-12 (relative) of the clearance on either side, and the double nearest it:
+// decided by the exact fallback where intervals cannot.
+TEST(OracleSpatialClearance, NearMargin) {
+  const std::uint64_t seed = base_seed(310);
+  FailureLog log("SpatialClearanceNearMargin");
+  const int n = scaled_count(30);
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const auto c = gentle_spatial(g);
+    const OracleSpatialCurve oc(c);
+    const std::vector<Prism> zones = random_prisms_near(g, oc, g.integer(1, 2));
+    const Extremum E = min_spatial_clearance(oc, zones);
+    if (!(E.value > Mp(1e-3))) continue;
+    const double margins[3] = {scaled(E.value, 1 + 1e-12), scaled(E.value, 1 - 1e-12), E.value.to_double()};
+    check_spatial_clearance(log, case_tag(seed, i) + " margin#" + std::to_string(i % 3), c, oc, zones, E,
+                            margins[i % 3]);
+  }
+  log.finish();
+}
+
+// Two gentle curves near each other in 3D, at unit or unequal speeds, at random bounds.
+TEST(OracleSpatialSeparation, RandomPairs) {
+  const std::uint64_t seed = base_seed(311);
+  FailureLog log("SpatialSeparationRandom");
+  const int n = scaled_count(30);
+  for (int i = 0; i < n; ++i) {
+    Rng g(case_seed(seed, i));
+    const auto a = gentle_spatial(g);
+    const auto b0 = gentle_spatial(g);
+    const auto off = g.in_box(1.5);
+    const SpatialPHQuintic<double> b({a.start().x + off.re, a.start().y + off.im, a.start().z + g.uniform(-1, 1)},
+                                     b0.preimage()[0], b0.preimage()[1], b0.preimage()[2]);
+    const SeparationSpeeds speeds = i % 3 == 2 ? SeparationSpeeds{1, g.uniform(0.5, 2)} : SeparationSpeeds{};
+    const OracleSpatialCurve oa(a), ob(b);
+    const Extremum E = min_spatial_separation(oa, ob, speeds.a, speeds.b);
+    const double required = E.value > Mp(1e-6) ? scaled(E.value, g.uniform(0.3, 1.7)) : g.uniform(0, 0.5);
+    const auto gr = call_guarded<SeparationCertificate>([&] {
+      return certify_spatial_separation(std::span(&a, 1), std::span(&b, 1), required, kTol, speeds);
+    });
+    const std::string ctx = case_tag(seed, i) + " a " + oa.describe() + " b " + ob.describe() + " speeds " +
+                            hexd(speeds.a) + "," + hexd(speeds.b) + " required=" + hexd(required) +
+                            " | oracle min separation=" + E.value.str(25) + " at time " + E.where.str(20);
+    if (!gr.ok()) { log.add("GUARD", ctx + " | " + gr.describe()); continue; }
+    const SeparationCertificate& r = gr.value;
+    log.checked();
+    const Mp err = Mp(kValueTol) * max(Mp(1), E.value);
+    const std::string got = ctx + " | got certified=" + std::to_string(r.certified) + " lower=" + hexd(r.lower) +
+                            " upper=" + hexd(r.upper) + " witness_time=" + opt(r.witness_time) + " nodes=" +
+                            std::to_string(r.nodes);
+    if (!(Mp(r.lower) <= E.value + err)) log.add("UNSOUND-LOWER", got);
+    if (!(Mp(r.upper) >= E.value - err)) log.add("UNSOUND-UPPER", got);
+    if (!(r.upper - r.lower <= kTol + 4 * ulp(r.upper))) log.add("WIDTH", got);
+    const Mp gap = E.value - Mp(required);
+    if (abs(gap) > Mp(1e-10) * max(Mp(1), E.value)) {
+      const bool holds = gap > Mp(0);
+      if (r.certified != holds) log.add(holds ? "INCOMPLETE-NOT-CERTIFIED" : "UNSOUND-CERTIFIED", got);
+      if (!holds && !r.witness_time) log.add("WITNESS-MISSING", got);
+    }
+    if (!r.certified && r.witness_time) {
+      const Mp horizon = min(oa.arc_length() / Mp(speeds.a), ob.arc_length() / Mp(speeds.b));
+      const Mp dw = spatial_separation_at(oa, ob, min(Mp(*r.witness_time), horizon), speeds.a, speeds.b);
+      if (!(dw < Mp(required))) log.add("WITNESS-NOT-VIOLATING", got + " separation at witness=" + dw.str(25));
+    }
+  }
+  log.finish();
+}
 
 TEST(OracleSpatialCurvature, RandomCurves) {
   const std::uint64_t seed = base_seed(301);
