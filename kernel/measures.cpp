@@ -53,7 +53,7 @@ ArcLengthInverse::ArcLengthInverse(const Bernstein<Rational>& arc_length) {
     power_[i] = {hi, Rational(a[i] - Rational(hi)).get_d()};
   }
   for (std::size_t i = 0; i < speed_.size(); ++i) speed_[i] = Rational((i + 1) * a[i + 1]).get_d();
-  length_ = round_to_nearest(arc_length(Rational(1)));
+  length_ = round_to_nearest(arc_length[arc_length.degree()]);
 }
 
 // Compensated Horner (error-free products by fma, sums by TwoSum), then the subtraction of s.
