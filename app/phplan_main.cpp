@@ -138,16 +138,23 @@ int run_verify(const std::string& scenario_path, const std::string& report_path,
   if (json) {
     std::cout << to_ordered_json(v, scenario.name).dump(2) << "\n";
   } else {
-    std::printf("%-10s %-14s %-9s %-24s %-24s %s\n", "uav", "length", "segments", "max |kappa| (limit)", "min clearance (req.)",
-                "pose, joints");
+    // A spatial scenario's table adds the flight-path angle's range against its bounds.
+    const char* climb_header = scenario.spatial ? "gamma deg (bounds)            " : "";
+    std::printf("%-10s %-14s %-9s %-24s %-24s %s%s\n", "uav", "length", "segments", "max |kappa| (limit)", "min clearance (req.)",
+                climb_header, "pose, joints");
     for (const VerifiedUav& u : v.uavs) {
       const auto& k = *u.uav.curvature;
       const auto& c = *u.uav.clearance;
       const bool joints_ok = std::all_of(u.joints.begin(), u.joints.end(), [](const JointCheck& j) { return j.ok(); });
-      std::printf("%-10s %-14s %-9zu %-24s %-24s %s, %s\n", u.uav.id.c_str(),
-                  fixed(round_to_nearest(chain_length(u.uav.segments)), 10).c_str(), u.uav.segments.size(),
+      std::string climb;
+      if (const auto& g = u.uav.climb)
+        climb = fixed(g->lower, 3) + ".." + fixed(g->upper, 3) + " (" + fixed(-g->max_descent_deg, 3) + ".." +
+                fixed(g->max_climb_deg, 3) + ") " + (g->certified ? "ok" : "FAIL");
+      if (!climb.empty()) climb.resize(std::max<std::size_t>(climb.size() + 1, 30), ' ');
+      std::printf("%-10s %-14s %-9zu %-24s %-24s %s%s, %s\n", u.uav.id.c_str(), fixed(u.length, 10).c_str(),
+                  std::max(u.uav.segments.size(), u.uav.spatial_segments.size()),
                   (fixed(k.upper) + " (" + fixed(k.limit) + ") " + (k.certified ? "ok" : "FAIL")).c_str(),
-                  (fixed(c.lower) + " (" + fixed(c.required) + ") " + (c.certified ? "ok" : "FAIL")).c_str(),
+                  (fixed(c.lower) + " (" + fixed(c.required) + ") " + (c.certified ? "ok" : "FAIL")).c_str(), climb.c_str(),
                   u.pose_ok ? "ok" : "FAIL", u.joints.empty() ? "-" : joints_ok ? "ok" : "FAIL");
     }
     for (std::size_t i = 0; i < v.separations.size(); ++i)

@@ -2,6 +2,10 @@
 
 #include "certificates.h"
 #include "hermite.h"
+#include "spatial_chain.h"
+#include "spatial_clearance.h"
+#include "spatial_hermite.h"
+#include "spatial_separation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,6 +79,123 @@ std::vector<double> verify_schedule(const Scenario& scenario, const std::vector<
   return speeds;
 }
 
+// ", witness t = ..." when the certificate proved a violation there (on its `segment`).
+template <class Certificate>
+std::string witness_text(const Certificate& c) {
+  return c.witness_t ? ", witness t = " + fmt(*c.witness_t) : "";
+}
+
+void report_joints(const UavSpec& spec, const std::vector<JointCheck>& joints, double kappa_max, Verification& out) {
+  for (const JointCheck& j : joints) {
+    if (j.ok()) continue;
+    std::string what;
+    const auto add = [&](bool ok, const std::string& text) {
+      if (!ok) what += (what.empty() ? "" : ", ") + text;
+    };
+    add(j.position_ok, "position gap " + fmt(j.position_gap));
+    add(j.tangent_ok, "tangent angle " + fmt(j.tangent_angle) + " rad");
+    add(j.curvature_ok, "curvature gap " + fmt(j.curvature_gap) + " (at most " + fmt(kJointCurvatureTolerance * kappa_max) + ")");
+    out.failures.push_back(spec.id + ": joint " + std::to_string(j.joint) + " (segments[" + std::to_string(j.joint) +
+                           "] -> segments[" + std::to_string(j.joint + 1) + "]) is not G2: " + what);
+  }
+}
+
+// The planar path's poses, joints, certificates and length.
+void verify_planar_path(const Scenario& scenario, const UavSpec& spec, VerifiedUav& v, Verification& out) {
+  const std::vector<PHQuintic<double>>& path = v.uav.segments;
+  const Complex<double> start{spec.start.x, spec.start.y}, goal{spec.goal.x, spec.goal.y};
+  const PHQuintic<double>& first = path.front();
+  const PHQuintic<double>& last = path.back();
+  v.start_error = std::hypot(first.start().re - start.re, first.start().im - start.im);  // both binary64
+  v.uav.end_error = end_point_error(last, goal);
+  v.start_heading_error = heading_error(first.preimage()[0] * first.preimage()[0], spec.start.heading);
+  v.goal_heading_error = heading_error(last.preimage()[2] * last.preimage()[2], spec.goal.heading);
+  const double scale = std::max({1.0, std::abs(goal.re), std::abs(goal.im), std::abs(start.re), std::abs(start.im)});
+  v.pose_ok = v.start_error == 0 && *v.uav.end_error <= kPoseTolerance * scale &&
+              v.start_heading_error <= kPoseTolerance && v.goal_heading_error <= kPoseTolerance;
+  if (!v.pose_ok)
+    out.failures.push_back(spec.id + ": pose not met (start error " + fmt(v.start_error) + ", goal error " +
+                           fmt(*v.uav.end_error) + ", heading errors " + fmt(v.start_heading_error) + ", " +
+                           fmt(v.goal_heading_error) + " rad)");
+
+  const double kappa_max = 1.0 / spec.min_turn_radius;
+  v.joints = check_joints(path, kappa_max);
+  report_joints(spec, v.joints, kappa_max, out);
+
+  const ChainCurvature curvature = certify_chain_curvature(path, kappa_max);
+  const ChainClearance clearance = certify_chain_clearance(path, scenario.zones, spec.safety_margin);
+  const auto zone_id = [&](const ClearanceCertificate& c) {
+    return c.nearest_zone >= 0 ? std::optional(scenario.zone_ids[c.nearest_zone]) : std::nullopt;
+  };
+  v.uav.curvature = curvature.path;
+  v.uav.clearance = clearance.path;
+  v.uav.nearest_zone_id = zone_id(clearance.path);
+  if (path.size() > 1)
+    for (std::size_t k = 0; k < path.size(); ++k)
+      v.uav.segment_certificates.push_back({curvature.segments[k], clearance.segments[k], zone_id(clearance.segments[k]), std::nullopt});
+  v.length = round_to_nearest(chain_length(path));
+}
+
+// The angle between r'(t) and the direction of heading psi and flight-path angle gamma: its
+// horizontal part's heading error and the flight-path angle error (radians).
+std::pair<double, double> direction_errors(const Vec3<double>& d, double heading, double climb_deg) {
+  const double climb = std::atan2(d.z, std::hypot(d.x, d.y));
+  return {heading_error({d.x, d.y}, heading), std::abs(climb - climb_deg * std::numbers::pi / 180)};
+}
+
+// The spatial path's poses (with altitude and flight-path angle), 3D joints and certificates.
+void verify_spatial_path(const Scenario& scenario, const UavSpec& spec, VerifiedUav& v, Verification& out) {
+  const std::vector<SpatialPHQuintic<double>>& path = v.uav.spatial_segments;
+  const Vec3<double> start{spec.start.x, spec.start.y, spec.start_z}, goal{spec.goal.x, spec.goal.y, spec.goal_z};
+  const SpatialPHQuintic<double>& first = path.front();
+  const SpatialPHQuintic<double>& last = path.back();
+  const Vec3<double> gap = first.start() - start;  // both binary64: zero only when equal
+  v.start_error = std::sqrt(gap.x * gap.x + gap.y * gap.y + gap.z * gap.z);
+  v.uav.end_error = spatial_end_point_error(last, goal);
+  std::tie(v.start_heading_error, v.start_climb_error) =
+      direction_errors(rotate_i(first.preimage()[0]), spec.start.heading, spec.start_climb_deg);
+  std::tie(v.goal_heading_error, v.goal_climb_error) =
+      direction_errors(rotate_i(last.preimage()[2]), spec.goal.heading, spec.goal_climb_deg);
+  const double scale = std::max({1.0, std::abs(goal.x), std::abs(goal.y), std::abs(goal.z), std::abs(start.x),
+                                 std::abs(start.y), std::abs(start.z)});
+  v.pose_ok = first.start() == start && *v.uav.end_error <= kPoseTolerance * scale &&
+              v.start_heading_error <= kPoseTolerance && v.goal_heading_error <= kPoseTolerance &&
+              v.start_climb_error <= kPoseTolerance && v.goal_climb_error <= kPoseTolerance;
+  if (!v.pose_ok)
+    out.failures.push_back(spec.id + ": pose not met (start error " + fmt(v.start_error) + ", goal error " +
+                           fmt(*v.uav.end_error) + ", heading errors " + fmt(v.start_heading_error) + ", " +
+                           fmt(v.goal_heading_error) + " rad, flight-path angle errors " + fmt(v.start_climb_error) +
+                           ", " + fmt(v.goal_climb_error) + " rad)");
+
+  const double kappa_max = 1.0 / spec.min_turn_radius;
+  v.joints = check_spatial_joints(path, kappa_max);
+  report_joints(spec, v.joints, kappa_max, out);
+
+  const ChainCurvature curvature = certify_spatial_chain_curvature(path, kappa_max);
+  const SpatialChainClimb climb = certify_spatial_chain_climb(path, spec.max_descent_deg, spec.max_climb_deg);
+  const std::vector<Prism> prisms = scenario.prisms();
+  std::vector<ClearanceCertificate> clearances;
+  for (const auto& c : path) clearances.push_back(certify_spatial_clearance(c, prisms, spec.safety_margin));
+  const ClearanceCertificate clearance = combine_clearance(clearances);
+  const auto zone_id = [&](const ClearanceCertificate& c) {
+    return c.nearest_zone >= 0 ? std::optional(scenario.zone_ids[c.nearest_zone]) : std::nullopt;
+  };
+  v.uav.curvature = curvature.path;
+  v.uav.clearance = clearance;
+  v.uav.nearest_zone_id = zone_id(clearance);
+  v.uav.climb = climb.path;
+  if (path.size() > 1)
+    for (std::size_t k = 0; k < path.size(); ++k)
+      v.uav.segment_certificates.push_back({curvature.segments[k], clearances[k], zone_id(clearances[k]), climb.segments[k]});
+  if (!climb.path.certified)
+    out.failures.push_back(spec.id + ": flight-path angle bounds [-" + fmt(spec.max_descent_deg) + ", " +
+                           fmt(spec.max_climb_deg) + "] deg not certified (gamma in [" + fmt(climb.path.lower) + ", " +
+                           fmt(climb.path.upper) + "] deg" + (climb.path.cusp ? ", a cusp" : "") +
+                           (climb.path.segment ? ", segments[" + std::to_string(*climb.path.segment) + "]" : "") +
+                           witness_text(climb.path) + ")");
+  v.length = round_to_nearest(spatial_chain_length(path));
+}
+
 }  // namespace
 
 Verification verify_report(const Scenario& scenario, const PlanReport& report) {
@@ -95,58 +216,25 @@ Verification verify_report(const Scenario& scenario, const PlanReport& report) {
     v.uav.c0 = found->c0;
     v.uav.c5 = found->c5;
     v.uav.segments = found->segments;
-    const std::vector<PHQuintic<double>>& path = v.uav.segments;
-    const Complex<double> start{spec.start.x, spec.start.y}, goal{spec.goal.x, spec.goal.y};
-    const PHQuintic<double>& first = path.front();
-    const PHQuintic<double>& last = path.back();
-    v.start_error = std::hypot(first.start().re - start.re, first.start().im - start.im);  // both binary64
-    v.uav.end_error = end_point_error(last, goal);
-    v.start_heading_error = heading_error(first.preimage()[0] * first.preimage()[0], spec.start.heading);
-    v.goal_heading_error = heading_error(last.preimage()[2] * last.preimage()[2], spec.goal.heading);
-    const double scale = std::max({1.0, std::abs(goal.re), std::abs(goal.im), std::abs(start.re), std::abs(start.im)});
-    v.pose_ok = v.start_error == 0 && *v.uav.end_error <= kPoseTolerance * scale &&
-                v.start_heading_error <= kPoseTolerance && v.goal_heading_error <= kPoseTolerance;
-    if (!v.pose_ok)
-      out.failures.push_back(spec.id + ": pose not met (start error " + fmt(v.start_error) + ", goal error " +
-                             fmt(*v.uav.end_error) + ", heading errors " + fmt(v.start_heading_error) + ", " +
-                             fmt(v.goal_heading_error) + " rad)");
-
-    const double kappa_max = 1.0 / spec.min_turn_radius;
-    v.joints = check_joints(path, kappa_max);
-    for (const JointCheck& j : v.joints) {
-      if (j.ok()) continue;
-      std::string what;
-      const auto add = [&](bool ok, const std::string& text) {
-        if (!ok) what += (what.empty() ? "" : ", ") + text;
-      };
-      add(j.position_ok, "position gap " + fmt(j.position_gap));
-      add(j.tangent_ok, "tangent angle " + fmt(j.tangent_angle) + " rad");
-      add(j.curvature_ok, "curvature gap " + fmt(j.curvature_gap) + " (at most " + fmt(kJointCurvatureTolerance * kappa_max) + ")");
-      out.failures.push_back(spec.id + ": joint " + std::to_string(j.joint) + " (segments[" + std::to_string(j.joint) +
-                             "] -> segments[" + std::to_string(j.joint + 1) + "]) is not G2: " + what);
-    }
-
-    const ChainCurvature curvature = certify_chain_curvature(path, kappa_max);
-    const ChainClearance clearance = certify_chain_clearance(path, scenario.zones, spec.safety_margin);
-    const auto zone_id = [&](const ClearanceCertificate& c) {
-      return c.nearest_zone >= 0 ? std::optional(scenario.zone_ids[c.nearest_zone]) : std::nullopt;
-    };
-    v.uav.curvature = curvature.path;
-    v.uav.clearance = clearance.path;
-    v.uav.nearest_zone_id = zone_id(clearance.path);
-    if (path.size() > 1)
-      for (std::size_t k = 0; k < path.size(); ++k)
-        v.uav.segment_certificates.push_back({curvature.segments[k], clearance.segments[k], zone_id(clearance.segments[k]), std::nullopt});
+    v.uav.spatial_segments = found->spatial_segments;
+    if (scenario.spatial != !found->spatial_segments.empty())
+      throw InputError("uavs", "the report's path for UAV \"" + spec.id + "\" is " +
+                                   (scenario.spatial ? "planar; the scenario is spatial (every start has z)"
+                                                     : "spatial; the scenario is planar"));
+    if (scenario.spatial) verify_spatial_path(scenario, spec, v, out);
+    else verify_planar_path(scenario, spec, v, out);
     const std::string where = v.uav.curvature->segment ? " in segments[" + std::to_string(*v.uav.curvature->segment) + "]" : "";
+    const std::string witness = scenario.spatial ? witness_text(*v.uav.curvature) : std::string();
     if (!v.uav.curvature->certified)
       out.failures.push_back(spec.id + ": curvature bound 1/" + fmt(spec.min_turn_radius) + " not certified (max |kappa| in [" +
-                             fmt(v.uav.curvature->lower) + ", " + fmt(v.uav.curvature->upper) + "]" + where + ")");
+                             fmt(v.uav.curvature->lower) + ", " + fmt(v.uav.curvature->upper) + "]" + where + witness + ")");
     if (!v.uav.clearance->certified)
       out.failures.push_back(spec.id + ": clearance " + fmt(spec.safety_margin) + " not certified (min clearance in [" +
                              fmt(v.uav.clearance->lower) + ", " + fmt(v.uav.clearance->upper) + "]" +
                              (v.uav.nearest_zone_id ? ", zone " + *v.uav.nearest_zone_id : std::string()) +
-                             (v.uav.clearance->segment ? ", segments[" + std::to_string(*v.uav.clearance->segment) + "]" : "") + ")");
-    const double length = round_to_nearest(chain_length(path));
+                             (v.uav.clearance->segment ? ", segments[" + std::to_string(*v.uav.clearance->segment) + "]" : "") +
+                             (scenario.spatial ? witness_text(*v.uav.clearance) : std::string()) + ")");
+    const double length = v.length;
     lmin = std::min(lmin, length);
     lmax = std::max(lmax, length);
     lengths.push_back(length);
@@ -167,9 +255,11 @@ Verification verify_report(const Scenario& scenario, const PlanReport& report) {
   if (scenario.separation > 0 && !speeds.empty())
     for (std::size_t i = 0; i < out.uavs.size(); ++i)
       for (std::size_t j = i + 1; j < out.uavs.size(); ++j) {
+        const SeparationSpeeds pair_speeds{speeds[i], speeds[j]};
+        const UavReport &a = out.uavs[i].uav, &b = out.uavs[j].uav;
         const SeparationCertificate s =
-            certify_separation(std::span(out.uavs[i].uav.segments), std::span(out.uavs[j].uav.segments), scenario.separation,
-                               1e-9, SeparationSpeeds{speeds[i], speeds[j]});
+            scenario.spatial ? certify_spatial_separation(a.spatial_segments, b.spatial_segments, scenario.separation, 1e-9, pair_speeds)
+                             : certify_separation(std::span(a.segments), std::span(b.segments), scenario.separation, 1e-9, pair_speeds);
         out.pairs.push_back({out.uavs[i].uav.id, out.uavs[j].uav.id});
         out.separations.push_back(s);
         if (!s.certified)

@@ -1,7 +1,10 @@
 // `phplan verify`: re-derive every claim of a plan report from the exact curves it names
 // (start + preimage only, per segment for a multi-segment path; the report's own numbers are
 // never trusted) against a scenario: poses, G2 joints, curvature, clearance, equal lengths (or
-// an arrival schedule's lengths), separation along whole paths at equal time.
+// an arrival schedule's lengths), separation along whole paths at equal time. A spatial
+// scenario's report has spatial paths (report.md, "Spatial paths"), judged in 3D: poses with
+// altitude and flight-path angle, G2 joints in 3D, 3D curvature, the climb bounds, clearance to
+// prisms, 3D lengths and 3D separation.
 #pragma once
 
 #include "ph_chain.h"
@@ -18,8 +21,10 @@ struct VerifiedUav {
   UavReport uav;              // the rebuilt path with freshly computed certificates (per segment too)
   std::vector<JointCheck> joints;  // one per joint of a multi-segment path
   double start_error = 0;     // |r(0) - start|, exact
-  double start_heading_error = 0, goal_heading_error = 0;  // radians
-  bool pose_ok = false;       // start, goal and headings met within kPoseTolerance
+  double start_heading_error = 0, goal_heading_error = 0;  // radians (spatial: of the horizontal projection)
+  double start_climb_error = 0, goal_climb_error = 0;  // spatial: flight-path angle errors, radians
+  bool pose_ok = false;       // start, goal, headings (and climbs) met within kPoseTolerance
+  double length = 0;          // the exact length (planar or 3D), rounded once
   // Under an arrival schedule: |L - v (T + o)| / (v (T + o)), L the exact length rounded.
   std::optional<double> schedule_deviation;
 };
@@ -44,7 +49,8 @@ inline constexpr double kPoseTolerance = 1e-9;    // relative to max(1, |coordin
 inline constexpr double kLengthTolerance = 1e-9;  // relative to the longest path
 inline constexpr double kScheduleTolerance = 1e-12;  // length against speed x arrival time, relative
 
-// Throws InputError when a scenario UAV has no path in the report.
+// Throws InputError when a scenario UAV has no path in the report, or a planar path where the
+// scenario is spatial (or the reverse).
 Verification verify_report(const Scenario& scenario, const PlanReport& report);
 
 // What `phplan verify --json` prints (docs/formats.md): {scenario, ok, uavs, equal_lengths,

@@ -5,6 +5,7 @@ phplan_test(planner_spatial_scenario_test spatial_scenario_test.cpp LIBS phplan_
 phplan_test(planner_report_test report_test.cpp LIBS phplan_planner)
 phplan_test(planner_spatial_report_test spatial_report_test.cpp LIBS phplan_planner)
 phplan_test(planner_verify_test verify_test.cpp LIBS phplan_planner)
+phplan_test(planner_spatial_verify_test spatial_verify_test.cpp LIBS phplan_planner)
 phplan_test(planner_plan_test plan_test.cpp LIBS phplan_planner)
 phplan_test(planner_route_search_test route_search_test.cpp LIBS phplan_planner)
 phplan_test(planner_deconfliction_test deconfliction_test.cpp LIBS phplan_planner)
@@ -36,6 +37,18 @@ phplan_cli_test(verify_chain_broken_joint 1 "joint 1 \\(segments\\[1\\] -> segme
 # A start within its safety margin of a zone: judged (the other UAV's certificates printed too).
 phplan_cli_test(verify_unsafe_start_judged 1 "A .* ok, -.*B .*FAIL.*FAILED: B: clearance 0.754702[0-9]* not certified.*zone Y"
                 verify ${data}/near-zone-scenario.json ${data}/near-zone-report-foreign.json)
+# Spatial reports (report.md, "Spatial paths"): a straight climb under a zone's floor; the same
+# path through a lower floor (the failing certificate and its witness printed); bad input.
+phplan_cli_test(verify_spatial_ok 0 "gamma deg.*A .* 7.15[0-9]*..7.15[0-9]* \\(-15..15\\) ok.*all claims hold"
+                verify ${data}/spatial-climb-scenario.json ${data}/spatial-climb-report-foreign.json)
+phplan_cli_test(verify_spatial_through_zone 1 "FAILED: A: clearance 2 not certified \\(min clearance in \\[-1[.,].*zone LOW, witness t = 1\\)"
+                verify ${data}/spatial-low-zone-scenario.json ${data}/spatial-climb-report-foreign.json)
+phplan_cli_test(verify_spatial_json 0 "\"climb\": {.*\"limits\": \\[.*-15\\.0,.*15\\.0.*\\],.*\"certified\": true"
+                verify ${data}/spatial-climb-scenario.json ${data}/spatial-climb-report-foreign.json --json)
+phplan_cli_test(verify_spatial_bad_climb 2 "uavs\\[0\\]\\.start\\.climb_deg: 7\\.15[0-9]* is outside the UAV's flight-path angle bounds"
+                verify ${data}/spatial-steep-scenario.json ${data}/spatial-climb-report-foreign.json)
+phplan_cli_test(verify_spatial_planar_report 2 "uavs: the report's path for UAV \"A\" is planar; the scenario is spatial"
+                verify ${data}/spatial-climb-scenario.json ${data}/gentle-report-foreign.json)
 phplan_cli_test(verify_missing_file 2 "no-such-report\\.json" verify ${data}/gentle-scenario.json ${data}/no-such-report.json)
 
 # `phplan plan` end to end: what it leaves in the output directory for each outcome.
