@@ -10,6 +10,9 @@
 #include <phplan/plan.h>
 #include <phplan/report.h>
 #include <phplan/scenario.h>
+#include <phplan/spatial_certificates.h>
+#include <phplan/spatial_chain.h>
+#include <phplan/spatial_hermite.h>
 #include <phplan/trajectory.h>
 #include <phplan/verify.h>
 #include <phplan/version.h>
@@ -52,26 +55,76 @@ py::array_t<double> points_array(const std::vector<Complex<double>>& points) {
   return out;
 }
 
+using SpatialCurve = SpatialPHQuintic<double>;
+using Triple = std::array<double, 3>;
+using Quad = std::array<double, 4>;  // [a, ax, ay, az], report.md's order
+
+Triple to_py(const Vec3<double>& v) { return {v.x, v.y, v.z}; }
+Quad to_py(const Quaternion<double>& q) { return {q.a, q.x, q.y, q.z}; }
+Quaternion<double> quaternion_from_py(const Quad& q) { return {q[0], q[1], q[2], q[3]}; }
+
+// (n, 3) array of points.
+py::array_t<double> points_array(const std::vector<Vec3<double>>& points) {
+  py::array_t<double> out({static_cast<py::ssize_t>(points.size()), py::ssize_t(3)});
+  auto a = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    a(k, 0) = points[k].x;
+    a(k, 1) = points[k].y;
+    a(k, 2) = points[k].z;
+  }
+  return out;
+}
+
+// f(t) for each t of a float or an array of them: (3,) or (..., 3).
+template <class F>
+py::array_t<double> vectors_at(const py::array_t<double, py::array::forcecast>& t, F f) {
+  std::vector<py::ssize_t> shape(t.shape(), t.shape() + t.ndim());
+  shape.push_back(3);
+  py::array_t<double> out(shape);
+  const double* in = t.data();
+  double* o = out.mutable_data();
+  for (py::ssize_t k = 0; k < t.size(); ++k) {
+    const Vec3<double> v = f(in[k]);
+    o[3 * k] = v.x;
+    o[3 * k + 1] = v.y;
+    o[3 * k + 2] = v.z;
+  }
+  return out;
+}
+
+// The trajectory CSV's columns as named arrays.
+template <class Row>
+py::dict columns_of(const std::vector<Row>& rows, std::initializer_list<std::pair<const char*, double Row::*>> fields) {
+  py::dict columns;
+  for (const auto& [name, field] : fields) {
+    py::array_t<double> a(static_cast<py::ssize_t>(rows.size()));
+    auto v = a.mutable_unchecked<1>();
+    for (std::size_t k = 0; k < rows.size(); ++k) v(k) = rows[k].*field;
+    columns[name] = a;
+  }
+  return columns;
+}
+
 py::dict trajectory_columns(const Curve& curve, double speed, double dt) {
   std::vector<TrajectoryRow> rows;
   {
     py::gil_scoped_release release;
     rows = trajectory_rows(std::span(&curve, 1), speed, dt);
   }
-  py::dict columns;
-  const auto column = [&](const char* name, double TrajectoryRow::*field) {
-    py::array_t<double> a(static_cast<py::ssize_t>(rows.size()));
-    auto v = a.mutable_unchecked<1>();
-    for (std::size_t k = 0; k < rows.size(); ++k) v(k) = rows[k].*field;
-    columns[name] = a;
-  };
-  column("time", &TrajectoryRow::time);
-  column("s", &TrajectoryRow::s);
-  column("x", &TrajectoryRow::x);
-  column("y", &TrajectoryRow::y);
-  column("heading_deg", &TrajectoryRow::heading_deg);
-  column("curvature", &TrajectoryRow::curvature);
-  return columns;
+  using R = TrajectoryRow;
+  return columns_of<R>(rows, {{"time", &R::time}, {"s", &R::s}, {"x", &R::x}, {"y", &R::y}, {"heading_deg", &R::heading_deg},
+                              {"curvature", &R::curvature}});
+}
+
+py::dict spatial_trajectory_columns(const SpatialCurve& curve, double speed, double dt) {
+  std::vector<SpatialTrajectoryRow> rows;
+  {
+    py::gil_scoped_release release;
+    rows = spatial_trajectory_rows(std::span(&curve, 1), speed, dt);
+  }
+  using R = SpatialTrajectoryRow;
+  return columns_of<R>(rows, {{"time", &R::time}, {"s", &R::s}, {"x", &R::x}, {"y", &R::y}, {"z", &R::z},
+                              {"heading_deg", &R::heading_deg}, {"climb_deg", &R::climb_deg}, {"curvature", &R::curvature}});
 }
 
 std::string curve_repr(const Curve& c) {
@@ -213,7 +266,7 @@ PYBIND11_MODULE(_phplan, m) {
       })
       .def_property_readonly("control_points", [](const Curve& c) {
         const auto p = c.control_points();
-        return points_array({p.begin(), p.end()});
+        return points_array(std::vector<Complex<double>>(p.begin(), p.end()));
       }, "The Bezier control points p0..p5 as a (6, 2) array.")
       .def_property_readonly("length", &exact_arc_length, "The exact arc length, rounded to nearest.")
       .def("point", py::vectorize([](const Curve* c, double t) { return to_py(c->point(t)); }),
@@ -231,6 +284,66 @@ PYBIND11_MODULE(_phplan, m) {
       .def("trajectory", &trajectory_columns, py::arg("speed") = 1.0, py::arg("dt") = 0.1,
            "The trajectory CSV's columns (time, s, x, y, heading_deg, curvature) as arrays.")
       .def("__repr__", &curve_repr);
+
+  constexpr double kDegrees = 180 / std::numbers::pi;
+  py::class_<SpatialCurve>(m, "SpatialPHQuintic",
+                           "A spatial PH quintic, exactly its start point (x, y, z) and quaternion preimage A0, A1, A2, "
+                           "each (a, ax, ay, az) (r' = A i A*; report.md, \"Spatial paths\").")
+      .def(py::init([](Triple start, Quad a0, Quad a1, Quad a2) {
+        return SpatialCurve({start[0], start[1], start[2]}, quaternion_from_py(a0), quaternion_from_py(a1),
+                            quaternion_from_py(a2));
+      }), py::arg("start"), py::arg("A0"), py::arg("A1"), py::arg("A2"))
+      .def_static("lifted", [](const Curve& planar, double z0, double climb_deg) {
+        return lifted_helix(planar, z0, climb_deg / kDegrees);
+      }, py::arg("planar"), py::arg("z0"), py::arg("climb_deg"),
+                  "The planar curve lifted at a constant flight-path angle from height z0 (still PH).")
+      .def_property_readonly("start", [](const SpatialCurve& c) { return to_py(c.start()); })
+      .def_property_readonly("preimage", [](const SpatialCurve& c) {
+        return py::make_tuple(to_py(c.preimage()[0]), to_py(c.preimage()[1]), to_py(c.preimage()[2]));
+      })
+      .def_property_readonly("control_points", [](const SpatialCurve& c) {
+        const auto p = c.control_points();
+        return points_array(std::vector<Vec3<double>>(p.begin(), p.end()));
+      }, "The Bezier control points p0..p5 as a (6, 3) array.")
+      .def_property_readonly("length", [](const SpatialCurve& c) { return round_to_nearest(c.convert<Rational>().arc_length()); },
+                             "The exact 3D arc length, rounded to nearest.")
+      .def("point", [](const SpatialCurve& c, const py::array_t<double, py::array::forcecast>& t) {
+        return vectors_at(t, [&](double u) { return c.point(u); });
+      }, py::arg("t"), "r(t): a (3,) array, or (n, 3) for n values of t.")
+      .def("tangent", [](const SpatialCurve& c, const py::array_t<double, py::array::forcecast>& t) {
+        return vectors_at(t, [&](double u) { return c.unit_tangent(u); });
+      }, py::arg("t"), "The unit tangent r'/|r'| at t: (3,) or (n, 3).")
+      .def("curvature", py::vectorize([](const SpatialCurve* c, double t) { return curvature(*c, t); }), py::arg("t"),
+           "The unsigned 3D curvature |r' x r''| / |r'|^3 at t.")
+      .def("climb", py::vectorize([](const SpatialCurve* c, double t) { return climb_angle(*c, t) * kDegrees; }),
+           py::arg("t"), "The flight-path angle asin(z'/|r'|) at t, in degrees (positive climbing).")
+      .def("speed", py::vectorize([](const SpatialCurve* c, double t) { return c->speed(t); }), py::arg("t"),
+           "Parametric speed sigma(t) = |A(t)|^2.")
+      .def("sample", [](const SpatialCurve& c, int n) {
+        if (n < 2) throw py::value_error("sample: n must be at least 2");
+        std::vector<Vec3<double>> points;
+        for (int k = 0; k < n; ++k) points.push_back(c.point(k == n - 1 ? 1.0 : double(k) / (n - 1)));
+        return points_array(points);
+      }, py::arg("n"), "r(t) at n equally spaced t in [0, 1] (both ends included): an (n, 3) array.")
+      .def("trajectory", &spatial_trajectory_columns, py::arg("speed") = 1.0, py::arg("dt") = 0.1,
+           "The spatial trajectory CSV's columns (time, s, x, y, z, heading_deg, climb_deg, curvature) as arrays.")
+      .def("__repr__", [](const SpatialCurve& c) {
+        std::ostringstream s;
+        s.precision(17);
+        const auto list = [&](const auto& v) {
+          s << "(";
+          for (std::size_t k = 0; k < v.size(); ++k) s << (k ? ", " : "") << v[k];
+          s << ")";
+        };
+        s << "SpatialPHQuintic(start=";
+        list(to_py(c.start()));
+        for (int k = 0; k < 3; ++k) {
+          s << ", A" << k << "=";
+          list(to_py(c.preimage()[k]));
+        }
+        s << ")";
+        return s.str();
+      });
 
   py::class_<HermiteBranches>(m, "HermiteBranches", "The four PH quintics for Hermite data.")
       .def_property_readonly("curves", [](const HermiteBranches& b) {
@@ -265,7 +378,22 @@ PYBIND11_MODULE(_phplan, m) {
       .def_readonly("witness_time", &SeparationCertificate::witness_time, "time of the proven violation")
       .def_readonly("witness_s", &SeparationCertificate::witness_s, "a's arc length at the proven violation");
 
+  bind_certificate<ClimbCertificate>(m, "ClimbCertificate")
+      .def_readonly("lowest", &ClimbCertificate::lowest, "lower <= min gamma <= lowest (degrees)")
+      .def_readonly("highest", &ClimbCertificate::highest, "highest <= max gamma <= upper (degrees)")
+      .def_readonly("max_descent_deg", &ClimbCertificate::max_descent_deg)
+      .def_readonly("max_climb_deg", &ClimbCertificate::max_climb_deg)
+      .def_readonly("witness_t", &ClimbCertificate::witness_t)
+      .def_readonly("witness_t_exact", &ClimbCertificate::witness_exact)
+      .def_readonly("cusp", &ClimbCertificate::cusp)
+      .def_readonly("exact_fallback", &ClimbCertificate::exact_fallback);
+
   const auto released = py::call_guard<py::gil_scoped_release>();
+  m.def("certify_spatial_curvature", &certify_spatial_curvature, py::arg("curve"), py::arg("kappa_max"),
+        py::arg("tolerance") = 1e-9, released, "Proves max kappa <= kappa_max (3D) or refutes it; encloses max kappa.");
+  m.def("certify_climb", &certify_climb, py::arg("curve"), py::arg("max_descent_deg"), py::arg("max_climb_deg"),
+        py::arg("tolerance") = 1e-9, released,
+        "Proves -max_descent_deg <= gamma(t) <= max_climb_deg for every t or refutes it; encloses the range of gamma.");
   m.def("certify_curvature", &certify_curvature, py::arg("curve"), py::arg("kappa_max"), py::arg("tolerance") = 1e-9,
         released, "Proves max |kappa| <= kappa_max or refutes it; encloses max |kappa|.");
   m.def("certify_clearance", [](const Curve& curve, const ZoneList& zones, double required, double tolerance) {

@@ -21,23 +21,27 @@ from ._phplan import (
     ClearanceCertificate,
     CurvatureCertificate,
     HermiteBranches,
+    ClimbCertificate,
     InputError,
     PHQuintic,
     Scenario,
     SeparationCertificate,
+    SpatialPHQuintic,
     Zones,
     __version__,
+    certify_climb,
     certify_curvature,
     certify_separation,
+    certify_spatial_curvature,
     hermite,
     hermite_from_poses,
 )
 from . import _phplan
 
 __all__ = [
-    "ClearanceCertificate", "CurvatureCertificate", "HermiteBranches", "InputError", "PHQuintic",
-    "Scenario", "SeparationCertificate", "Zones", "certify_clearance", "certify_curvature",
-    "certify_separation", "curves", "default_scenario", "ed269_zones", "hermite", "hermite_from_poses", "plan",
+    "ClearanceCertificate", "ClimbCertificate", "CurvatureCertificate", "HermiteBranches", "InputError", "PHQuintic",
+    "Scenario", "SeparationCertificate", "SpatialPHQuintic", "Zones", "certify_clearance", "certify_climb",
+    "certify_curvature", "certify_separation", "certify_spatial_curvature", "curves", "default_scenario", "ed269_zones", "hermite", "hermite_from_poses", "plan",
     "scenario", "segments", "verify",
 ]
 
@@ -103,17 +107,21 @@ def certify_clearance(curve, zones, required, tolerance=1e-9):
 
 def segments(report):
     """The exact path of every UAV of a report (dict): {id: [PHQuintic, ...]}, the segments flown
-    in order (one for a single quintic), each from its start + preimage."""
+    in order (one for a single quintic), each from its start + preimage. A spatial path (start
+    [x, y, z], preimage A0, A1, A2) gives SpatialPHQuintic segments."""
     def point(xy):
         return complex(xy[0], xy[1])
 
     def curve(entry):
+        if len(entry["start"]) == 3:
+            return SpatialPHQuintic(entry["start"], *(entry["preimage"][a] for a in ("A0", "A1", "A2")))
         return PHQuintic(point(entry["start"]), *(point(entry["preimage"][w]) for w in ("w0", "w1", "w2")))
     return {u["id"]: [curve(s) for s in u["segments"]] if "segments" in u else [curve(u)] for u in report["uavs"]}
 
 
 def curves(report):
-    """The exact path of every single-quintic UAV of a report (dict): {id: PHQuintic}. A UAV
+    """The exact path of every single-quintic UAV of a report (dict): {id: PHQuintic or
+    SpatialPHQuintic}. A UAV
     flying a chain is a ValueError naming it; `segments(report)` gives every path."""
     out = {}
     for uav_id, path in segments(report).items():

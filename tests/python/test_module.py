@@ -8,6 +8,7 @@ Environment: PYTHONPATH (the module), PHPLAN_BIN (the phplan binary), PHPLAN_SOU
 import copy
 import csv
 import json
+import math
 import os
 import subprocess
 import threading
@@ -301,3 +302,84 @@ def test_verify_judges_an_unsafe_start(tmp_path):
     verdict = phplan.verify(scenario, DATA / "near-zone-report-foreign.json")
     assert not verdict["ok"]
     assert [u["clearance"]["certified"] for u in verdict["uavs"]] == [True, False]
+
+
+# Spatial curves (report.md, "Spatial paths"), against exact rationals and numpy.
+
+def spatial_hodograph(preimage):
+    """The Bernstein coefficients (degree 4) of r' = A i A*, exactly, from report.md's formulas."""
+    a = [[Fraction(v) for v in q] for q in preimage]
+
+    def form(p, q):  # the polarised components of A i A*
+        return (p[0] * q[0] + p[1] * q[1] - p[2] * q[2] - p[3] * q[3],
+                p[0] * q[3] + p[3] * q[0] + p[1] * q[2] + p[2] * q[1],
+                p[1] * q[3] + p[3] * q[1] - p[0] * q[2] - p[2] * q[0])
+    pairs = [form(a[0], a[0]), form(a[0], a[1]), None, form(a[1], a[2]), form(a[2], a[2])]
+    f02, f11 = form(a[0], a[2]), form(a[1], a[1])
+    pairs[2] = tuple((f02[c] + 2 * f11[c]) / 3 for c in range(3))
+    return pairs
+
+
+@pytest.fixture(scope="module")
+def climbing_curve():
+    planar = phplan.hermite_from_poses((0, 0, 0), (20, 5, 0), 20, 20).curves[0]
+    return planar, phplan.SpatialPHQuintic.lifted(planar, 10.0, 5.0)
+
+
+def test_spatial_curve_control_points_and_length_are_exact(climbing_curve):
+    _, c = climbing_curve
+    h = spatial_hodograph(c.preimage)
+    p = [tuple(Fraction(v) for v in c.start)]
+    for k in range(5):
+        p.append(tuple(p[-1][i] + h[k][i] / 5 for i in range(3)))
+    assert np.allclose(c.control_points, np.array([[float(v) for v in q] for q in p]), rtol=0, atol=1e-12)
+    a = [[Fraction(v) for v in q] for q in c.preimage]
+    dot = lambda p_, q_: sum(x * y for x, y in zip(p_, q_))
+    sigma = [dot(a[0], a[0]), dot(a[0], a[1]), (dot(a[0], a[2]) + 2 * dot(a[1], a[1])) / 3, dot(a[1], a[2]), dot(a[2], a[2])]
+    assert c.length == float(sum(sigma) / 5)  # the exact integral of sigma, rounded once
+    xyz = c.sample(50)
+    assert xyz.shape == (50, 3)
+    assert np.allclose(xyz[-1], [float(v) for v in p[5]], atol=1e-12)
+    assert np.allclose(c.point(np.array([0.0, 1.0])), [[float(v) for v in p[0]], [float(v) for v in p[5]]], atol=1e-12)
+    assert c.point(0.5).shape == (3,)
+
+
+def test_spatial_curve_tangent_curvature_and_climb_against_numpy(climbing_curve):
+    planar, c = climbing_curve
+    h = np.array([[float(v) for v in q] for q in spatial_hodograph(c.preimage)])  # (5, 3) Bernstein of r'
+    t = np.linspace(0, 1, 41)
+    basis = np.array([[math_comb(4, k) * (1 - s) ** (4 - k) * s ** k for k in range(5)] for s in t])
+    dbasis = np.array([[4 * ((math_comb(3, k - 1) * (1 - s) ** (4 - k) * s ** (k - 1) if k > 0 else 0)
+                             - (math_comb(3, k) * (1 - s) ** (3 - k) * s ** k if k < 4 else 0)) for k in range(5)] for s in t])
+    d1, d2 = basis @ h, dbasis @ h
+    speed = np.linalg.norm(d1, axis=1)
+    assert np.allclose(c.tangent(t), d1 / speed[:, None], atol=1e-12)
+    assert np.allclose(c.curvature(t), np.linalg.norm(np.cross(d1, d2), axis=1) / speed ** 3, rtol=1e-9, atol=1e-12)
+    assert np.allclose(c.climb(t), np.degrees(np.arcsin(d1[:, 2] / speed)), atol=1e-9)
+    # The lift: a constant 5 degrees, curvature the planar one times cos^2(5 deg).
+    assert np.allclose(c.climb(t), 5.0, atol=1e-9)
+    assert np.allclose(c.curvature(t), np.abs(planar.curvature(t)) * np.cos(np.radians(5)) ** 2, rtol=1e-9, atol=1e-12)
+    climb = phplan.certify_climb(c, 12, 4)
+    assert not climb.certified and climb.witness_t is not None and c.climb(climb.witness_t) > 4
+    assert phplan.certify_climb(c, 12, 6).certified
+    assert phplan.certify_spatial_curvature(c, 1 / 3).certified
+    columns = c.trajectory(speed=2.0, dt=0.5)
+    assert list(columns) == ["time", "s", "x", "y", "z", "heading_deg", "climb_deg", "curvature"]
+    assert np.allclose(columns["climb_deg"], 5.0, atol=1e-9)
+    assert columns["s"][-1] == c.length
+
+
+def math_comb(n, k):
+    return math.comb(n, k)
+
+
+def test_spatial_reports_verify_and_give_spatial_segments():
+    report = json.loads((DATA / "spatial-climb-report-foreign.json").read_text())
+    verdict = phplan.verify(DATA / "spatial-climb-scenario.json", report)
+    assert verdict["ok"], verdict["failures"]
+    assert verdict["uavs"][0]["climb"]["certified"]
+    curve = phplan.curves(report)["A"]
+    assert isinstance(curve, phplan.SpatialPHQuintic)
+    assert np.allclose(curve.point(1.0), [15.9375, 0, 12], atol=0)
+    low = phplan.verify(DATA / "spatial-low-zone-scenario.json", report)
+    assert not low["ok"] and "zone LOW" in low["failures"][0]
