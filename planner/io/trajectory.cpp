@@ -18,16 +18,17 @@ std::string shortest_decimal(double v) {
 
 namespace {
 
-constexpr double kDegrees = 180 / std::numbers::pi;
+// Degrees as x * 180 / pi, in that order (the planar CSV's rounding, byte for byte).
+double degrees(double radians) { return radians * 180 / std::numbers::pi; }
 
 TrajectoryRow row(const PHQuintic<double>& curve, double time, double s, double t) {
   const Complex<double> p = curve.point(t), d = curve.hodograph_at(t);
-  return {time, s, p.re, p.im, std::atan2(d.im, d.re) * kDegrees, curve.curvature(t)};
+  return {time, s, p.re, p.im, degrees(std::atan2(d.im, d.re)), curve.curvature(t)};
 }
 
 SpatialTrajectoryRow row(const SpatialPHQuintic<double>& curve, double time, double s, double t) {
   const Vec3<double> p = curve.point(t), d = curve.hodograph_at(t);
-  return {time, s, p.x, p.y, p.z, std::atan2(d.y, d.x) * kDegrees, climb_angle(curve, t) * kDegrees, curvature(curve, t)};
+  return {time, s, p.x, p.y, p.z, degrees(std::atan2(d.y, d.x)), degrees(climb_angle(curve, t)), curvature(curve, t)};
 }
 
 // The rows at time k dt along the chain, then the arrival row (t = 1 on the last segment).
