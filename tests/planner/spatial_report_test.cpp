@@ -246,5 +246,15 @@ TEST(SpatialTrajectory, ColumnsOfAClimbingPath) {
   }
 }
 
+TEST(SpatialTrajectory, PlanarRowsKeepTheirRounding) {
+  // The planar CSV is unchanged byte for byte: heading = atan2(y', x') * 180 / pi, in that order.
+  const PHQuintic<double> c({0.5, -1}, {2, 0.5}, {1.5, 1}, {0.25, 1.75});
+  for (const TrajectoryRow& row : trajectory_rows(std::span(&c, 1), 1.0, 0.05)) {
+    const double t = row.s >= ArcLengthInverse(c).length() ? 1.0 : ArcLengthInverse(c)(row.s);
+    const Complex<double> d = c.hodograph_at(t);
+    EXPECT_EQ(row.heading_deg, std::atan2(d.im, d.re) * 180 / std::numbers::pi);
+  }
+}
+
 }  // namespace
 }  // namespace phplan
