@@ -9,9 +9,11 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
 add_library(phplan_render STATIC
   scene.cpp
+  scene3d.cpp
   ticks.cpp
   tessellate.cpp
   mesh.cpp
+  mesh3d.cpp
   text.cpp
   rasterize.cpp
   gl_functions.cpp
@@ -22,5 +24,5 @@ target_link_libraries(phplan_render PRIVATE PkgConfig::OSMESA PkgConfig::FREETYP
 
 # Figures of plans (plan.png, profiles.png, the paper's Figs. 5-8): the planner's reports drawn
 # as scenes.
-add_library(phplan_figures STATIC plan_figures.cpp)
+add_library(phplan_figures STATIC plan_figures.cpp spatial_figures.cpp)
 target_link_libraries(phplan_figures PUBLIC phplan_render phplan_planner)

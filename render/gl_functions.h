@@ -19,6 +19,7 @@ namespace phplan::render {
   X(PFNGLDISABLEPROC, Disable)                                                               \
   X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                                           \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                                           \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                                           \
   X(PFNGLSCISSORPROC, Scissor)                                                               \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                                       \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                                         \

@@ -1,4 +1,5 @@
 #include "plan_figures.h"
+#include "plan_figures_common.h"
 
 #include "measures.h"
 #include "ph_chain.h"
@@ -14,23 +15,8 @@
 namespace phplan::figures {
 namespace {
 
-using render::Point;
-using render::Rgba;
-using render::Stroke;
-
-constexpr int kProfileRowHeight = 280;
-constexpr std::size_t kMaxProfileRows = 6;
-
-Point to_point(const Complex<double>& z) { return {z.re, z.im}; }
-
-std::string format(const char* fmt, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-Rgba with_alpha(Rgba c, std::uint8_t a) { return {c.r, c.g, c.b, a}; }
-Stroke solid(Rgba colour, double width) { return {colour, width, {}}; }
+using namespace detail;
+using detail::signed_distance;  // overloaded below for a list of zones
 
 struct PathPoint {
   std::size_t segment;
@@ -52,45 +38,6 @@ struct Path {
   }
   double length() const { return along.length(); }
 };
-
-// The signed distance of the scenario's zones (negative inside) and the nearest boundary point;
-// binary64, for drawing only (the certificates decide).
-struct ZoneDistance {
-  double distance = std::numeric_limits<double>::infinity();
-  Point nearest;
-  int zone = -1;
-};
-
-ZoneDistance signed_distance(const Complex<double>& q, const Zone& zone) {
-  ZoneDistance d;
-  if (const auto* disc = std::get_if<DiscZone>(&zone)) {
-    const Complex<double> v = q - disc->center;
-    const double r = std::sqrt(norm2(v));
-    d.distance = r - disc->radius;
-    const Complex<double> u = r > 0 ? v / r : Complex<double>(1, 0);
-    d.nearest = to_point(disc->center + disc->radius * u);
-    return d;
-  }
-  const auto& vs = std::get<PolygonZone>(zone).vertices;
-  bool inside = false;
-  for (std::size_t i = 0, j = vs.size() - 1; i < vs.size(); j = i++) {
-    const Complex<double>& a = vs[j];
-    const Complex<double>& b = vs[i];
-    if ((a.im > q.im) != (b.im > q.im) && q.re < a.re + (q.im - a.im) * (b.re - a.re) / (b.im - a.im))
-      inside = !inside;
-    const Complex<double> e = b - a;
-    const double len2 = norm2(e);
-    const double u = len2 > 0 ? std::clamp(dot(q - a, e) / len2, 0.0, 1.0) : 0.0;
-    const Complex<double> p = a + u * e;
-    const double dist = std::sqrt(norm2(q - p));
-    if (dist < d.distance) {
-      d.distance = dist;
-      d.nearest = to_point(p);
-    }
-  }
-  if (inside) d.distance = -d.distance;
-  return d;
-}
 
 ZoneDistance signed_distance(const Complex<double>& q, const std::vector<Zone>& zones) {
   ZoneDistance best;
@@ -144,12 +91,6 @@ std::array<Point, 2> tangent_circle_centres(const Pose& p, double rho) {
   return {Point{p.x + rho * nx, p.y + rho * ny}, Point{p.x - rho * nx, p.y - rho * ny}};
 }
 
-const UavSpec* spec_of(const Scenario& scenario, const std::string& id) {
-  for (const UavSpec& s : scenario.uavs)
-    if (s.id == id) return &s;
-  return nullptr;
-}
-
 std::string length_label(const UavReport& uav, const Path& path, const std::string& note) {
   std::string label = uav.id + ": L = " + format("%.2f", path.length());
   if (path.segments.size() > 1) label += " (" + std::to_string(path.segments.size()) + " segments)";
@@ -160,26 +101,6 @@ std::string length_label(const UavReport& uav, const Path& path, const std::stri
 
 // The text saying which constraint a certificate proves broken, at its witness.
 std::string witness_label(const std::string& what, double t) { return what + " at t = " + format("%.3f", t); }
-
-void draw_zones(render::Axes& axes, const Scenario& scenario) {
-  const Stroke edge = solid(with_alpha(kZoneFill, 255), 1.5);
-  for (std::size_t k = 0; k < scenario.zones.size(); ++k) {
-    Point label;
-    if (const auto* disc = std::get_if<DiscZone>(&scenario.zones[k])) {
-      axes.fill_disc(to_point(disc->center), disc->radius, kZoneFill);
-      axes.circle(to_point(disc->center), disc->radius, edge);
-      label = to_point(disc->center);
-    } else {
-      std::vector<Point> vs;
-      for (const auto& v : std::get<PolygonZone>(scenario.zones[k]).vertices) vs.push_back(to_point(v));
-      axes.fill_polygon(vs, kZoneFill);
-      vs.push_back(vs.front());
-      axes.polyline(vs, edge);
-      for (const Point& v : vs) label.x += v.x / vs.size(), label.y += v.y / vs.size();
-    }
-    axes.text(label, scenario.zone_ids[k], {60, 60, 70, 255}, 12, render::Anchor::center);
-  }
-}
 
 }  // namespace
 
@@ -448,6 +369,10 @@ std::optional<SeparationMark> separation_mark(const PlanReport& report) {
 std::vector<std::pair<std::string, std::string>> compose_figures(const Scenario& scenario, const PlanReport& report) {
   std::string title = scenario.name + " - " + report.mode.value_or("plan") + " mode, " + report.status;
   if (report.common_length) title += ", common length " + format("%.4f", *report.common_length);
+  if (spatial_figures(scenario, report.uavs))
+    return {{"plan.png", render::encode_png(draw_top_view(scenario, report.uavs, title).image)},
+            {"profiles.png", render::encode_png(draw_spatial_profiles(scenario, report.uavs, title).image)},
+            {"plan3d.png", render::encode_png(draw_view_3d(scenario, report.uavs, title).image)}};
   SceneOptions options;
   options.title = title;
   options.separation = separation_mark(report);

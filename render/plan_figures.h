@@ -6,6 +6,7 @@
 #include "report.h"
 #include "scenario.h"
 #include "scene.h"
+#include "scene3d.h"
 
 #include <optional>
 #include <string>
@@ -58,7 +59,36 @@ DrawnFigure draw_scene(const Scenario& scenario, const std::vector<UavReport>& u
 // length with the +-1/rho bounds, and signed clearance against arc length with the d_s line.
 DrawnFigure draw_profiles(const Scenario& scenario, const std::vector<UavReport>& uavs, const std::string& title);
 
-// plan.png and profiles.png of a plan, as PNG bytes.
+// ---- Spatial plans (docs/render.md, "Figures of spatial plans") ----
+
+// Drawn as spatial: the scenario is spatial or a UAV flies spatial segments.
+bool spatial_figures(const Scenario& scenario, const std::vector<UavReport>& uavs);
+// A zone's name and altitude range for legends: "STADIUM z ≤ 60", "CTR z ≥ 150",
+// "TOWER 20 ≤ z ≤ 80", "Z1 all altitudes".
+std::string altitude_label(const std::string& zone_id, const AltitudeRange& range);
+
+// The top view (plan.png): the zones' footprints, the paths' horizontal projections with their
+// start and goal poses, broken constraints at their certified witnesses; the legend gives each
+// path's 3D length and climb range and each zone's altitude range.
+DrawnFigure draw_top_view(const Scenario& scenario, const std::vector<UavReport>& uavs, const std::string& title);
+
+// The 3D view (plan3d.png): translucent prisms and cylinders between their floors and ceilings,
+// the paths as shaded tubes with start (sphere) and goal (cube) markers.
+struct DrawnView3D {
+  render::Image image;
+  render::Scene3D scene;  // laid out: to_pixel() gives where a world point was drawn
+};
+DrawnView3D draw_view_3d(const Scenario& scenario, const std::vector<UavReport>& uavs, const std::string& title);
+
+// Per UAV (one row each; one shared row for more than six UAVs) four plots against 3D arc
+// length: curvature with 1/rho, signed 3D clearance with d_s, altitude z(s) over the bands of
+// the zones the path passes over or under (where its projection is over the footprint), and
+// the flight-path angle with the climb and descent bounds. Axes per row: kappa, clearance, z,
+// gamma.
+DrawnFigure draw_spatial_profiles(const Scenario& scenario, const std::vector<UavReport>& uavs,
+                                  const std::string& title);
+
+// plan.png and profiles.png of a plan, as PNG bytes; a spatial plan also plan3d.png (third).
 std::vector<std::pair<std::string, std::string>> compose_figures(const Scenario& scenario, const PlanReport& report);
 
 }  // namespace phplan::figures

@@ -41,6 +41,25 @@ void main() {
 }
 )";
 
+// The 3D pass: vertices come projected and lit (scene3d.cpp), so the shaders only interpolate.
+constexpr const char* solid_vertex_shader = R"(#version 330 core
+layout(location = 0) in vec3 position;  // figure pixels (y down), depth
+layout(location = 1) in vec4 color;
+uniform vec2 figure_size;
+out vec4 vertex_color;
+void main() {
+  gl_Position = vec4(2.0 * position.x / figure_size.x - 1.0, 1.0 - 2.0 * position.y / figure_size.y,
+                     position.z, 1.0);
+  vertex_color = color;
+}
+)";
+
+constexpr const char* solid_fragment_shader = R"(#version 330 core
+in vec4 vertex_color;
+out vec4 fragment;
+void main() { fragment = vertex_color; }
+)";
+
 GLuint compile(const GlFunctions& gl, GLenum kind, const char* source) {
   const GLuint shader = gl.CreateShader(kind);
   gl.ShaderSource(shader, 1, &source, nullptr);
@@ -55,10 +74,10 @@ GLuint compile(const GlFunctions& gl, GLenum kind, const char* source) {
   return shader;
 }
 
-GLuint link_program(const GlFunctions& gl) {
+GLuint link_program(const GlFunctions& gl, const char* vertex_source, const char* fragment_source) {
   const GLuint program = gl.CreateProgram();
-  gl.AttachShader(program, compile(gl, GL_VERTEX_SHADER, vertex_shader));
-  gl.AttachShader(program, compile(gl, GL_FRAGMENT_SHADER, fragment_shader));
+  gl.AttachShader(program, compile(gl, GL_VERTEX_SHADER, vertex_source));
+  gl.AttachShader(program, compile(gl, GL_FRAGMENT_SHADER, fragment_source));
   gl.LinkProgram(program);
   GLint ok = 0;
   gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
@@ -91,10 +110,47 @@ GLuint framebuffer(const GlFunctions& gl, int width, int height, int sample_coun
   return fbo;
 }
 
+// Uploads vertices into a new buffer bound to `vertex_array` (position and colour attributes).
+void upload_solids(const GlFunctions& gl, GLuint vertex_array, const std::vector<Vertex3>& vertices) {
+  GLuint buffer = 0;
+  gl.BindVertexArray(vertex_array);
+  gl.GenBuffers(1, &buffer);
+  gl.BindBuffer(GL_ARRAY_BUFFER, buffer);
+  gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex3)), vertices.data(),
+                GL_STATIC_DRAW);
+  constexpr auto stride = static_cast<GLsizei>(sizeof(Vertex3));
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex3, x)));
+  gl.VertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride, reinterpret_cast<void*>(offsetof(Vertex3, rgba)));
+  gl.EnableVertexAttribArray(0);
+  gl.EnableVertexAttribArray(1);
+}
+
+// Opaque triangles with depth writes, then the translucent ones farthest first with the depth
+// test but no depth writes (mesh3d.h); the depth buffer is cleared afterwards for the overlay.
+void draw_solids(const GlFunctions& gl, const Mesh3D& solids, int width, int height) {
+  const GLuint program = link_program(gl, solid_vertex_shader, solid_fragment_shader);
+  gl.UseProgram(program);
+  gl.Uniform2f(gl.GetUniformLocation(program, "figure_size"), static_cast<float>(width),
+               static_cast<float>(height));
+  GLuint arrays[2] = {};
+  gl.GenVertexArrays(2, arrays);
+  const std::vector<Vertex3> translucent = solids.translucent_back_to_front();
+  upload_solids(gl, arrays[0], solids.opaque());
+  upload_solids(gl, arrays[1], translucent);
+  gl.DepthFunc(GL_LESS);
+  gl.BindVertexArray(arrays[0]);
+  gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(solids.opaque().size()));
+  gl.DepthMask(GL_FALSE);
+  gl.BindVertexArray(arrays[1]);
+  gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(translucent.size()));
+  gl.DepthMask(GL_TRUE);
+  gl.Clear(GL_DEPTH_BUFFER_BIT);
+}
+
 }  // namespace
 
 // GL objects are not deleted one by one: destroying the context at the end frees them all.
-Image rasterize(Mesh& mesh, const GlyphAtlas& atlas, int width, int height, Rgba background) {
+Image rasterize(Mesh& mesh, const GlyphAtlas& atlas, int width, int height, Rgba background, const Mesh3D* solids) {
   const std::unique_ptr<OffscreenContext> context = OffscreenContext::create();
   context->make_current();
   const GlFunctions gl(*context);
@@ -115,7 +171,7 @@ Image rasterize(Mesh& mesh, const GlyphAtlas& atlas, int width, int height, Rgba
   const GLuint multisampled = framebuffer(gl, width, height, samples, true);
   const GLuint resolved = framebuffer(gl, width, height, 0, false);
 
-  const GLuint program = link_program(gl);
+  const GLuint program = link_program(gl, vertex_shader, fragment_shader);
   gl.UseProgram(program);
   gl.Uniform2f(gl.GetUniformLocation(program, "figure_size"), static_cast<float>(width),
                static_cast<float>(height));
@@ -157,6 +213,11 @@ Image rasterize(Mesh& mesh, const GlyphAtlas& atlas, int width, int height, Rgba
   gl.Enable(GL_BLEND);
   gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   gl.Enable(GL_DEPTH_TEST);
+  if (solids) {
+    draw_solids(gl, *solids, width, height);
+    gl.UseProgram(program);
+    gl.BindVertexArray(vertex_array);
+  }
   gl.DepthFunc(GL_LESS);  // later shapes are nearer; a shape's own overlaps fail the test
   for (const DrawRun& run : runs) {
     if (run.clip) {

@@ -156,10 +156,6 @@ std::vector<Point> ellipse(Point center, double rx, double ry) {
   return points;
 }
 
-void fill_rect(Mesh& mesh, double x0, double y0, double x1, double y1, Rgba color) {
-  fill_polygon(mesh, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, color);
-}
-
 void stroke(Mesh& mesh, const std::vector<Point>& points, bool closed, const Stroke& style) {
   stroke_polyline(mesh, points, closed, style.width, style.dash, style.color);
 }
@@ -374,13 +370,7 @@ void Axes::Impl::draw_decorations(Mesh& mesh, GlyphAtlas& atlas) const {
 
 void Axes::Impl::draw_legend(Mesh& mesh, GlyphAtlas& atlas) const {
   if (legend.empty()) return;
-  const Viewport& box = legend_box;
-  fill_rect(mesh, box.x, box.y, box.x + box.width, box.y + box.height, legend_fill);
-  const double x0 = box.x, y0 = box.y, x1 = box.x + box.width, y1 = box.y + box.height;
-  fill_rect(mesh, x0, y0, x1, y0 + 1, legend_border);
-  fill_rect(mesh, x0, y1 - 1, x1, y1, legend_border);
-  fill_rect(mesh, x0, y0 + 1, x0 + 1, y1 - 1, legend_border);
-  fill_rect(mesh, x1 - 1, y0 + 1, x1, y1 - 1, legend_border);
+  framed_box(mesh, legend_box, legend_fill, legend_border);
   const LineMetrics metrics = atlas.metrics(legend_font);
   const double sample_width_limit = metrics.ascent + metrics.descent;
   for (std::size_t i = 0; i < legend.size(); ++i) {

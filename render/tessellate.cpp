@@ -1,6 +1,7 @@
 #include "tessellate.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -121,15 +122,15 @@ int circle_sides(double radius_px) {
   return std::max(8, static_cast<int>(std::ceil(2 * std::numbers::pi / arc_step(radius_px))));
 }
 
-void fill_polygon(Mesh& mesh, std::vector<Point> vertices, Rgba color) {
+std::vector<std::array<Point, 3>> triangulate_polygon(const std::vector<Point>& vertices) {
   std::vector<Point> polygon = without_repeats(vertices, true);
-  if (polygon.size() < 3) return;
+  std::vector<std::array<Point, 3>> triangles;
+  if (polygon.size() < 3) return triangles;
   double twice_area = 0;
   for (std::size_t i = 0; i < polygon.size(); ++i)
     twice_area += cross(polygon[i], polygon[(i + 1) % polygon.size()]);
-  if (twice_area == 0 || !std::isfinite(twice_area)) return;
+  if (twice_area == 0 || !std::isfinite(twice_area)) return triangles;
   const double sign = twice_area > 0 ? 1 : -1;
-  mesh.begin_shape(color);
 
   // Ear clipping over a ring of indices: cut a convex corner whose triangle holds no other
   // vertex. O(n^2) per polygon, fine for obstacle outlines.
@@ -160,7 +161,7 @@ void fill_polygon(Mesh& mesh, std::vector<Point> vertices, Rgba color) {
     // A self-touching or numerically degenerate outline may have no clean ear: cut anyway so
     // the loop ends; the fill is then as good as the input allows.
     if (is_ear(k) || tried >= m) {
-      mesh.triangle(polygon[ring[(k + m - 1) % m]], polygon[ring[k]], polygon[ring[(k + 1) % m]]);
+      triangles.push_back({polygon[ring[(k + m - 1) % m]], polygon[ring[k]], polygon[ring[(k + 1) % m]]});
       ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(k));
       if (k >= ring.size()) k = 0;
       tried = 0;
@@ -169,7 +170,28 @@ void fill_polygon(Mesh& mesh, std::vector<Point> vertices, Rgba color) {
       ++tried;
     }
   }
-  mesh.triangle(polygon[ring[0]], polygon[ring[1]], polygon[ring[2]]);
+  triangles.push_back({polygon[ring[0]], polygon[ring[1]], polygon[ring[2]]});
+  return triangles;
+}
+
+void fill_polygon(Mesh& mesh, std::vector<Point> vertices, Rgba color) {
+  const std::vector<std::array<Point, 3>> triangles = triangulate_polygon(vertices);
+  if (triangles.empty()) return;
+  mesh.begin_shape(color);
+  for (const auto& [a, b, c] : triangles) mesh.triangle(a, b, c);
+}
+
+void fill_rect(Mesh& mesh, double x0, double y0, double x1, double y1, Rgba color) {
+  fill_polygon(mesh, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, color);
+}
+
+void framed_box(Mesh& mesh, const Viewport& box, Rgba fill, Rgba border) {
+  fill_rect(mesh, box.x, box.y, box.x + box.width, box.y + box.height, fill);
+  const double x0 = box.x, y0 = box.y, x1 = box.x + box.width, y1 = box.y + box.height;
+  fill_rect(mesh, x0, y0, x1, y0 + 1, border);
+  fill_rect(mesh, x0, y1 - 1, x1, y1, border);
+  fill_rect(mesh, x0, y0 + 1, x0 + 1, y1 - 1, border);
+  fill_rect(mesh, x1 - 1, y0 + 1, x1, y1 - 1, border);
 }
 
 void stroke_polyline(Mesh& mesh, const std::vector<Point>& points, bool closed, double width,

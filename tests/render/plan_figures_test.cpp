@@ -5,6 +5,7 @@
 // render.
 #include "ph_chain.h"
 #include "plan.h"
+#include "pixel_checks.h"
 #include "plan_figures.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@ namespace {
 
 using render::Point;
 using render::Rgba;
+using namespace render::pixel_checks;
 
 const Scenario& paper_scenario() {
   static const Scenario s = parse_scenario(parse_json_text(default_scenario_json(), "default"));
@@ -31,17 +33,6 @@ const PlanReport& paper_plan() {
   return r;
 }
 
-bool near_colour(Rgba a, Rgba b, int tolerance) {
-  return std::abs(a.r - b.r) <= tolerance && std::abs(a.g - b.g) <= tolerance && std::abs(a.b - b.b) <= tolerance;
-}
-// `over` blended onto an opaque `under` with over's alpha.
-Rgba blend(Rgba over, Rgba under) {
-  const auto mix = [&](int o, int u) { return static_cast<std::uint8_t>(std::lround(u + (o - u) * over.a / 255.0)); };
-  return {mix(over.r, under.r), mix(over.g, under.g), mix(over.b, under.b), 255};
-}
-Rgba pixel_at(const render::Image& image, Point p) {
-  return image.pixel(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
-}
 bool inside_image(const render::Image& image, Point p) {
   return p.x >= 0 && p.y >= 0 && p.x < image.width && p.y < image.height;
 }
