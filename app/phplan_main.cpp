@@ -276,7 +276,7 @@ int main(int argc, char** argv) {
   plan->add_option("--speed", plan_cmd.speed, "constant speed of every UAV, units per second (a scenario without speeds)")
       ->each([&plan_cmd](const std::string&) { plan_cmd.speed_given = true; });
   plan->add_option("--dt", plan_cmd.dt, "trajectory time step, seconds");
-  plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures (plan.png, profiles.png)");
+  plan->add_flag("--no-figures", plan_cmd.no_figures, "write no figures (plan.png, profiles.png; plan3d.png for a spatial plan)");
   plan->add_flag("--quiet", plan_cmd.quiet, "no progress on stderr");
   plan->add_flag("--timing", plan_cmd.timing, "also write timing.json: the planning wall time (for sweep --merge)");
 
@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--speed", sweep_cmd.speed, "constant speed of every UAV (as plan)");
   sweep->add_option("--dt", sweep_cmd.dt, "trajectory time step (as plan)");
   sweep->add_flag("--quiet", sweep_cmd.quiet, "no progress on stderr");
-  sweep->add_flag("--figures", sweep_cmd.figures, "also draw each plan's plan.png and profiles.png");
+  sweep->add_flag("--figures", sweep_cmd.figures, "also draw each plan's plan.png and profiles.png (and plan3d.png when spatial)");
 
   CLI::App* verify = app.add_subcommand("verify", "re-check every claim of a plan report against a scenario");
   std::string scenario_path, report_path;

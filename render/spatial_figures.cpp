@@ -26,14 +26,19 @@ struct Sample {
   double t;
 };
 
-// A UAV's spatial path sampled evenly in t on every segment (the joints once).
+// A UAV's spatial path sampled evenly in t on every segment (the joints once). A planar path
+// in a spatial plan is level flight at its start altitude.
 struct SpatialPath {
-  const std::vector<SpatialPHQuintic<double>>& segments;
+  std::vector<SpatialPHQuintic<double>> segments;
   std::vector<double> starts;  // arc length before each segment
   double length = 0;
   std::vector<Sample> samples;
 
-  explicit SpatialPath(const UavReport& uav) : segments(uav.spatial_segments) {
+  SpatialPath(const UavReport& uav, const Scenario& scenario) : segments(uav.spatial_segments) {
+    const UavSpec* spec = spec_of(scenario, uav.id);
+    if (segments.empty())
+      for (const PHQuintic<double>& planar : uav.segments)
+        segments.push_back(SpatialPHQuintic<double>::from_planar(planar, spec ? spec->start_z : 0.0));
     for (std::size_t k = 0; k < segments.size(); ++k) {
       starts.push_back(length);
       for (int i = k == 0 ? 0 : 1; i <= kSamplesPerSegment; ++i) {
@@ -121,7 +126,7 @@ std::string altitude_label(const std::string& zone_id, const AltitudeRange& rang
 DrawnFigure draw_top_view(const Scenario& scenario, const std::vector<UavReport>& uavs, const std::string& title) {
   constexpr int width = 1200, height = 900;
   std::vector<SpatialPath> paths;
-  for (const UavReport& u : uavs) paths.emplace_back(u);
+  for (const UavReport& u : uavs) paths.emplace_back(u, scenario);
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   const auto add = [&](Point p) { xmin = std::min(xmin, p.x), xmax = std::max(xmax, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y); };
   for (const Zone& z : scenario.zones) {
@@ -176,7 +181,7 @@ DrawnView3D draw_view_3d(const Scenario& scenario, const std::vector<UavReport>&
   scene.set_labels("x", "y", "z");
   double path_top = -INFINITY;
   std::vector<SpatialPath> paths;
-  for (const UavReport& u : uavs) paths.emplace_back(u);
+  for (const UavReport& u : uavs) paths.emplace_back(u, scenario);
   for (const SpatialPath& path : paths)
     for (const Sample& s : path.samples) path_top = std::max(path_top, s.p.z);
   for (std::size_t j = 0; j < scenario.zones.size(); ++j) {
@@ -223,7 +228,7 @@ DrawnFigure draw_spatial_profiles(const Scenario& scenario, const std::vector<Ua
   render::Figure figure(width, 40 + static_cast<int>(rows) * row_height, kBackground);
   figure.set_title(title);
   std::vector<SpatialPath> paths;
-  for (const UavReport& u : uavs) paths.emplace_back(u);
+  for (const UavReport& u : uavs) paths.emplace_back(u, scenario);
   const Stroke bound{kViolation, 1.2, {6, 4}};
   const Stroke zero = solid({170, 170, 170, 255}, 1.0);
   DrawnFigure drawn;

@@ -348,5 +348,41 @@ TEST_F(SpatialProfiles, ZoneBandsWhereThePathPassesOverOrUnder) {
   }
 }
 
+TEST(SpatialFigures, PlanarPathInASpatialPlanFliesLevelAtItsStartAltitude) {
+  UavReport level;
+  level.id = "UAV1";  // starts at z = 70
+  level.segments = {hermite_least_energy(pose_hermite({0, 150, 0}, {400, 150, 0}, 400, 400))};
+  const DrawnView3D drawn = draw_view_3d(spatial_scenario(), {level}, "level");
+  int checked = 0, hits = 0;
+  for (int k = 0; k <= 100; ++k) {
+    const Complex<double> p = level.segments[0].point(k / 100.0);
+    if (p.re > 170) continue;  // beyond, CTR's floor is nearer the camera than the path
+    hits += shade_of(pixel_at(drawn.image, drawn.scene.to_pixel({p.re, p.im, 70})), uav_colour(0), 8);
+    ++checked;
+  }
+  EXPECT_GT(checked, 30);
+  EXPECT_GT(hits, 0.95 * checked);
+}
+
+TEST(SharedProfiles, MoreThanSixUavsShareOneRow) {
+  const PHQuintic<double> line = hermite_least_energy(pose_hermite({0, 150, 0}, {400, 150, 0}, 400, 400));
+  std::vector<UavReport> fleet;
+  for (int k = 0; k < 7; ++k) {
+    UavReport u;
+    u.id = "U" + std::to_string(k);
+    u.spatial_segments = {lifted_helix(line, 70 + 15 * k, 0.05)};
+    fleet.push_back(u);
+  }
+  const DrawnFigure drawn = draw_spatial_profiles(spatial_scenario(), fleet, "fleet");
+  ASSERT_EQ(drawn.axes.size(), 4u);
+  EXPECT_EQ(drawn.image.height, 40 + 2 * 280);
+  for (std::size_t i = 0; i < fleet.size(); ++i) {
+    int hits = 0;
+    const std::vector<PathSample> ps = samples(fleet[i]);
+    for (const PathSample& p : ps) hits += near_colour(pixel_at(drawn.image, drawn.axes[2].to_pixel({p.s, p.p.z})), uav_colour(i), 12);
+    EXPECT_GT(hits, 0.85 * ps.size()) << fleet[i].id;
+  }
+}
+
 }  // namespace
 }  // namespace phplan::figures
