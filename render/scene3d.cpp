@@ -98,6 +98,7 @@ struct Scene3D::Impl {
   V3 right, up, forward, light;
   double scale = 1, u_center = 0, v_center = 0, depth_min = 0, depth_max = 1;
   Viewport plot, legend_box;
+  std::vector<LegendEntry> shown_legend;  // what fits the figure's height
 
   void lay_out(GlyphAtlas& atlas);
 
@@ -208,12 +209,20 @@ void Scene3D::Impl::lay_out(GlyphAtlas& atlas) {
   };
   // The legend goes in a column at the right or in a band at the top, whichever leaves the
   // scene larger (the right column on a tie); the scene fills what is left.
-  int legend_width = 0;
-  for (const LegendEntry& e : legend)
-    legend_width = std::max(legend_width, 2 * legend_padding + legend_swatch + legend_gap + atlas.text_width(e.label, legend_font));
-  legend_width = std::min(legend_width, width - 32);
-  const int legend_height = 2 * legend_padding + static_cast<int>(legend.size()) * legend_row;
+  // Entries past the figure's height are left out, the last row saying how many.
   const int top = title.empty() ? 20 : 44;
+  const std::size_t max_rows = static_cast<std::size_t>(std::max(1, (height - top - 2 * legend_padding - 16) / legend_row));
+  shown_legend = legend;
+  if (shown_legend.size() > max_rows) {
+    const std::size_t left_out = shown_legend.size() - (max_rows - 1);
+    shown_legend.resize(max_rows - 1);
+    shown_legend.push_back({"and " + std::to_string(left_out) + " more", background});
+  }
+  int legend_width = 0;
+  for (const LegendEntry& e : shown_legend)
+    legend_width = std::max(legend_width, 2 * legend_padding + legend_swatch + legend_gap + atlas.text_width(e.label, legend_font));
+  legend_width = std::min(legend_width, width * 2 / 5);  // longer labels run past the box
+  const int legend_height = 2 * legend_padding + static_cast<int>(shown_legend.size()) * legend_row;
   constexpr int left = 60, bottom = 60, right_margin = 50;
   plot = {left, top + 10, width - right_margin - left, height - top - 10 - bottom};
   legend_box = {};
@@ -432,14 +441,14 @@ void Scene3D::Impl::draw_overlay(Mesh& overlay, GlyphAtlas& atlas) const {
   if (!title.empty())
     draw_text(overlay, atlas, {width / 2.0, 6.0 + atlas.metrics(title_font).ascent}, title, title_font, text_color,
               Anchor::center);
-  if (legend.empty()) return;
+  if (shown_legend.empty()) return;
   const Viewport& b = legend_box;
   framed_box(overlay, b, legend_fill, legend_border);
-  for (std::size_t i = 0; i < legend.size(); ++i) {
+  for (std::size_t i = 0; i < shown_legend.size(); ++i) {
     const double middle = b.y + legend_padding + (i + 0.5) * legend_row;
     const double sx = b.x + legend_padding;
-    fill_rect(overlay, sx, middle - 5, sx + legend_swatch, middle + 5, legend[i].color);
-    text_centred(overlay, atlas, {sx + legend_swatch + legend_gap, middle}, legend[i].label, legend_font, text_color,
+    fill_rect(overlay, sx, middle - 5, sx + legend_swatch, middle + 5, shown_legend[i].color);
+    text_centred(overlay, atlas, {sx + legend_swatch + legend_gap, middle}, shown_legend[i].label, legend_font, text_color,
                  Anchor::left);
   }
 }
@@ -447,8 +456,7 @@ void Scene3D::Impl::draw_overlay(Mesh& overlay, GlyphAtlas& atlas) const {
 // ---- public API ----
 
 Scene3D::Scene3D(int width, int height, Rgba background) : impl_(std::make_shared<Impl>()) {
-  // The same limits as Figure's (checked there).
-  Figure check(width, height);
+  const Figure size_check(width, height);  // the same limits as Figure's, checked there
   impl_->width = width, impl_->height = height, impl_->background = background;
 }
 

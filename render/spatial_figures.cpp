@@ -77,6 +77,22 @@ double clearance_at(const Vec3<double>& q, const Scenario& scenario) {
   return best;
 }
 
+// The zones' legend entries: each zone's altitude range, at most kZoneLegendEntries of them
+// (then one entry for the rest: the view names them all).
+constexpr std::size_t kZoneLegendEntries = 8;
+constexpr std::size_t kNamedZonesInView = 30;
+std::vector<std::string> zone_legend(const Scenario& scenario) {
+  std::vector<std::string> out;
+  for (std::size_t j = 0; j < scenario.zones.size(); ++j) {
+    if (j == kZoneLegendEntries && scenario.zones.size() > kZoneLegendEntries + 1) {
+      out.push_back("and " + std::to_string(scenario.zones.size() - j) + " more zones");
+      break;
+    }
+    out.push_back(altitude_label(scenario.zone_ids[j], altitude_of(scenario, j)));
+  }
+  return out;
+}
+
 std::string length_label(const UavReport& uav, const SpatialPath& path) {
   std::string label = uav.id + ": L = " + format("%.2f", path.length);
   if (path.segments.size() > 1) label += " (" + std::to_string(path.segments.size()) + " segments)";
@@ -141,7 +157,8 @@ DrawnFigure draw_top_view(const Scenario& scenario, const std::vector<UavReport>
     for (const Sample& s : path.samples) add(horizontal(s.p));
   if (!(xmin <= xmax)) xmin = 0, xmax = 1, ymin = 0, ymax = 1;
   const double span = std::max({xmax - xmin, ymax - ymin, 1e-9}), pad = 0.06 * span;
-  const std::size_t entries = uavs.size() + scenario.zones.size();
+  const std::vector<std::string> zone_entries = zone_legend(scenario);
+  const std::size_t entries = uavs.size() + zone_entries.size();
   const double legend_room = (std::min<std::size_t>(entries, 10) * 20.0 + 20) / height * span;
 
   render::Figure figure(width, height, kBackground);
@@ -169,8 +186,7 @@ DrawnFigure draw_top_view(const Scenario& scenario, const std::vector<UavReport>
     }
     axes.legend(length_label(uavs[i], path), solid(colour, 2.5));
   }
-  for (std::size_t j = 0; j < scenario.zones.size(); ++j)
-    axes.legend(altitude_label(scenario.zone_ids[j], altitude_of(scenario, j)), solid(with_alpha(kZoneFill, 255), 8));
+  for (const std::string& entry : zone_entries) axes.legend(entry, solid(with_alpha(kZoneFill, 255), 8));
   DrawnFigure drawn{figure.render(), {axes}};
   return drawn;
 }
@@ -180,6 +196,7 @@ DrawnView3D draw_view_3d(const Scenario& scenario, const std::vector<UavReport>&
   scene.set_title(title);
   scene.set_labels("x", "y", "z");
   double path_top = -INFINITY;
+  bool broken = false;
   std::vector<SpatialPath> paths;
   for (const UavReport& u : uavs) paths.emplace_back(u, scenario);
   for (const SpatialPath& path : paths)
@@ -199,7 +216,9 @@ DrawnView3D draw_view_3d(const Scenario& scenario, const std::vector<UavReport>&
       centre.x /= footprint.size(), centre.y /= footprint.size();
       scene.prism(std::move(footprint), a.floor, a.ceiling, kZoneFill);
     }
-    // The name where the zone ends above (or starts, for one open upwards).
+    // The name where the zone ends above (or starts, for one open upwards); a crowd of zones
+    // goes unnamed (the names would cover the view).
+    if (scenario.zones.size() > kNamedZonesInView) continue;
     const double z = std::isfinite(a.ceiling) ? a.ceiling : std::isfinite(a.floor) ? a.floor : std::isfinite(path_top) ? path_top : 0;
     scene.label({centre.x, centre.y, z}, scenario.zone_ids[j], {60, 60, 70, 255}, 12);
   }
@@ -212,10 +231,14 @@ DrawnView3D draw_view_3d(const Scenario& scenario, const std::vector<UavReport>&
     scene.marker(points.front(), render::Marker3::sphere, colour, 13);
     scene.marker(points.back(), render::Marker3::cube, colour, 12);
     scene.legend(length_label(uavs[i], paths[i]), colour);
+    for (const Witness& w : witnesses(uavs[i])) {
+      scene.marker(point3(paths[i].at(w.segment, w.t)), render::Marker3::sphere, kViolation, 10);
+      broken = true;
+    }
   }
-  for (std::size_t j = 0; j < scenario.zones.size(); ++j)
-    scene.legend(altitude_label(scenario.zone_ids[j], altitude_of(scenario, j)), kZoneFill);
+  for (const std::string& entry : zone_legend(scenario)) scene.legend(entry, kZoneFill);
   scene.legend("start ●, goal ■", {90, 90, 90, 255});
+  if (broken) scene.legend("● broken constraint at its certified witness", kViolation);
   render::Image image = scene.render();
   return {std::move(image), scene};
 }

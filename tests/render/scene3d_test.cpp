@@ -254,6 +254,16 @@ TEST(Scene3D, AxisLabelsAndLegendText) {
   EXPECT_GT(dark_in(int(mid.x) - 120, int(mid.y), int(mid.x) + 120, int(mid.y) + 60), 20);
 }
 
+TEST(Scene3D, LegendLongerThanTheFigureIsCut) {
+  Scene3D scene(800, 600);
+  scene.tube(line_points({0, 0, 0}, {100, 100, 50}, 10), {31, 119, 180, 255});
+  for (int k = 0; k < 100; ++k) scene.legend("entry " + std::to_string(k), {31, 119, 180, 255});
+  scene.layout();
+  const Viewport legend = scene.legend_box();
+  EXPECT_LE(legend.y + legend.height, 600);
+  EXPECT_GT(legend.height, 400);  // as many rows as fit, the last one counting the rest
+}
+
 TEST(Scene3D, SecondRenderGivesTheSameBytes) {
   const auto draw = [] {
     Scene3D scene(640, 480);

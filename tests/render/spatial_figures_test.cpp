@@ -384,5 +384,46 @@ TEST(SharedProfiles, MoreThanSixUavsShareOneRow) {
   }
 }
 
+// The benchmark's sizes (16 UAVs, 200 prisms at mixed altitude ranges) still draw: the legends
+// stay inside the figures and name at most nine zone entries, every path end is framed.
+TEST(SpatialFigures, SixteenUavsOverTwoHundredZones) {
+  Scenario sc;
+  sc.name = "crowded";
+  sc.spatial = true;
+  const double inf = INFINITY;
+  for (int k = 0; k < 200; ++k) {
+    const double x = 30 * (k % 20), y = 30 * (k / 20);
+    sc.zones.push_back(PolygonZone{{{x, y}, {x + 12, y}, {x + 12, y + 12}, {x, y + 12}}});
+    sc.zone_ids.push_back("Z" + std::to_string(k));
+    const AltitudeRange ranges[] = {{-inf, 40}, {90, inf}, {20, 60}, {}};
+    sc.zone_altitudes.push_back(ranges[k % 4]);
+  }
+  PlanReport report;
+  report.status = "solved";
+  for (int i = 0; i < 16; ++i) {
+    const PHQuintic<double> planar = hermite_least_energy(pose_hermite({-20, 10.0 + 18 * i, 0}, {600, 300.0 - 18 * i, 0}, 600, 600));
+    UavReport u;
+    u.id = "UAV" + std::to_string(i + 1);
+    u.spatial_segments = {lifted_helix(planar, 45 + 2 * i, 0.02)};
+    report.uavs.push_back(u);
+  }
+  const auto files = compose_figures(sc, report);
+  ASSERT_EQ(files.size(), 3u);
+  const DrawnView3D view = draw_view_3d(sc, report.uavs, "crowded");
+  const render::Viewport legend = view.scene.legend_box(), plot = view.scene.plot_area();
+  EXPECT_LE(legend.y + legend.height, view.image.height);
+  EXPECT_LE(legend.x + legend.width, view.image.width);
+  for (const UavReport& u : report.uavs)
+    for (const Vec3<double>& p : {u.spatial_segments[0].start(), u.spatial_segments[0].end()}) {
+      const Point q = view.scene.to_pixel({p.x, p.y, p.z});
+      EXPECT_TRUE(q.x >= plot.x && q.y >= plot.y && q.x <= plot.x + plot.width && q.y <= plot.y + plot.height) << u.id;
+    }
+  const DrawnFigure top = draw_top_view(sc, report.uavs, "crowded");
+  const render::Viewport box = top.axes[0].legend_box();
+  // 16 UAVs, 8 zones and one "and 192 more zones" entry: 25 rows of 18 px at most in columns.
+  EXPECT_LE(box.height, static_cast<int>(0.6 * (900 - 110)) + 20);
+  EXPECT_LE(box.x + box.width, 1200);
+}
+
 }  // namespace
 }  // namespace phplan::figures
