@@ -1,12 +1,15 @@
-// Certified 3D curvature and climb decisions against 1000-sample floating checks of the same
-// curves, in one run (target: certified <= 1x sampled). BM_SpatialRatio times both over the
-// same curves and reports their ratios as counters.
+// Certified 3D curvature, climb and clearance decisions against 1000-sample floating checks of
+// the same curves, in one run (target: certified <= 1x sampled). BM_SpatialRatio and
+// BM_SpatialClearanceRatio time both over the same curves and report their ratios as counters.
 #include "spatial_certificates.h"
+#include "spatial_clearance.h"
 #include "spatial_hermite.h"
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -132,6 +135,107 @@ void BM_SpatialRatio(benchmark::State& state) {
   state.counters["curvature_verdicts_agreeing"] = agree;
 }
 BENCHMARK(BM_SpatialRatio)->Iterations(5)->Unit(benchmark::kMillisecond);
+
+// ---- clearance ---------------------------------------------------------------------------
+
+constexpr double kMargin = 3;
+
+// Twelve prisms over the paths' region: boxes and cylinders, unbounded, with a ceiling below
+// the paths' start (flown over), a floor above (flown under), or both (a slab).
+const std::vector<Prism>& prisms() {
+  static const std::vector<Prism> z = [] {
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> at(0, 40), size(1.5, 4), level(-12, 12), thick(3, 10);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<Prism> out;
+    for (int k = 0; k < 12; ++k) {
+      const double x = at(rng), y = at(rng), h = size(rng), lo = level(rng), hi = lo + thick(rng);
+      const Zone footprint = k % 2 ? Zone(DiscZone{{x, y}, h})
+                                   : Zone(PolygonZone{{{x - h, y - h}, {x + h, y - h}, {x + h, y + h}, {x - h, y + h}}});
+      const AltitudeRange ranges[4] = {{-inf, inf}, {-inf, hi}, {lo, inf}, {lo, hi}};
+      out.push_back({footprint, ranges[k % 4]});
+    }
+    return out;
+  }();
+  return z;
+}
+
+// The sampled check's signed distance in binary64: the planar one (crossing test, nearest
+// edge) composed with the vertical one.
+double planar_signed_distance(double x, double y, const Zone& zone) {
+  if (const auto* d = std::get_if<DiscZone>(&zone)) return std::hypot(x - d->center.re, y - d->center.im) - d->radius;
+  const auto& v = std::get<PolygonZone>(zone).vertices;
+  double best = std::numeric_limits<double>::infinity();
+  bool inside = false;
+  for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++) {
+    const double ex = v[i].re - v[j].re, ey = v[i].im - v[j].im, qx = x - v[j].re, qy = y - v[j].im;
+    const double l = std::clamp((qx * ex + qy * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    best = std::min(best, std::hypot(qx - l * ex, qy - l * ey));
+    if ((v[i].im > y) != (v[j].im > y) && x < v[j].re + (y - v[j].im) * ex / ey) inside = !inside;
+  }
+  return inside ? -best : best;
+}
+double prism_signed_distance(const Vec3<double>& q, const Prism& p) {
+  const double h = planar_signed_distance(q.x, q.y, p.footprint);
+  const double v = std::max(p.altitude.floor - q.z, q.z - p.altitude.ceiling);
+  return h > 0 || v > 0 ? std::hypot(std::max(h, 0.0), std::max(v, 0.0)) : std::max(h, v);
+}
+bool sampled_clearance_ok(const SpatialPHQuintic<double>& c, int n) {
+  const auto xyz = c.coordinates();
+  for (int i = 0; i <= n; ++i) {
+    const double t = double(i) / n;
+    const Vec3<double> q{xyz[0](t), xyz[1](t), xyz[2](t)};
+    for (const Prism& p : prisms())
+      if (prism_signed_distance(q, p) < kMargin) return false;
+  }
+  return true;
+}
+// The decision: an infinite tolerance skips the enclosure phase.
+bool certified_clearance_ok(const SpatialPHQuintic<double>& c) {
+  return certify_spatial_clearance(c, prisms(), kMargin, std::numeric_limits<double>::infinity()).certified;
+}
+
+void BM_SpatialClearanceSampled1000(benchmark::State& state) {
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(sampled_clearance_ok(paths()[i++ % 256], 1000));
+}
+BENCHMARK(BM_SpatialClearanceSampled1000);
+
+void BM_SpatialClearanceCertifiedDecision(benchmark::State& state) {
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(certified_clearance_ok(paths()[i++ % 256]));
+}
+BENCHMARK(BM_SpatialClearanceCertifiedDecision);
+
+void BM_SpatialClearanceCertifiedEnclosure1e9(benchmark::State& state) {
+  std::size_t i = 0;
+  long nodes = 0;
+  for (auto _ : state) nodes += certify_spatial_clearance(paths()[i++ % 256], prisms(), kMargin).nodes;
+  state.counters["nodes"] = benchmark::Counter(double(nodes), benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_SpatialClearanceCertifiedEnclosure1e9);
+
+void BM_SpatialClearanceRatio(benchmark::State& state) {
+  double decision = 0, enclosure = 0;
+  int agree = 0, safe = 0;
+  for (auto _ : state) {
+    const double sampled = seconds([](const auto& c) { benchmark::DoNotOptimize(sampled_clearance_ok(c, 1000)); });
+    decision = seconds([](const auto& c) { benchmark::DoNotOptimize(certified_clearance_ok(c)); }) / sampled;
+    enclosure = seconds([](const auto& c) { benchmark::DoNotOptimize(certify_spatial_clearance(c, prisms(), kMargin)); }) /
+                sampled;
+    agree = safe = 0;
+    for (const auto& c : paths()) {
+      const bool certified = certified_clearance_ok(c);
+      agree += certified == sampled_clearance_ok(c, 1000);
+      safe += certified;
+    }
+  }
+  state.counters["decision_certified_over_sampled"] = decision;
+  state.counters["enclosure_certified_over_sampled"] = enclosure;
+  state.counters["verdicts_agreeing"] = agree;
+  state.counters["certified_safe"] = safe;
+}
+BENCHMARK(BM_SpatialClearanceRatio)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -504,9 +504,7 @@ double signed_distance_d(std::complex<double> p, const Zone& z) {
 // so the search is repeated on the grid refined 256-fold around every sampled minimum that
 // could be the least (finer, the binary64 samples would differ by their own rounding); both
 // results are attained values, and the lower is kept.
-Extremum clearance(const OracleCurve& c, const Zone& z) {
-  const auto fd = [&](double t) { return signed_distance_d(c.point_d(t), z); };
-  const auto fm = [&](const Mp& t) { return signed_distance(c.point(t), z); };
+Extremum minimize_signed_distance(const std::function<double(double)>& fd, const std::function<Mp(const Mp&)>& fm) {
   std::vector<double> grid;
   const int n = 4096;
   for (int i = 0; i <= n; ++i) grid.push_back(static_cast<double>(i) / n);
@@ -529,6 +527,10 @@ Extremum clearance(const OracleCurve& c, const Zone& z) {
   refined.erase(std::unique(refined.begin(), refined.end()), refined.end());
   const Extremum fine = minimize_on_grid(refined, fd, fm);
   return fine.value < coarse.value ? fine : coarse;
+}
+Extremum clearance(const OracleCurve& c, const Zone& z) {
+  return minimize_signed_distance([&](double t) { return signed_distance_d(c.point_d(t), z); },
+                                  [&](const Mp& t) { return signed_distance(c.point(t), z); });
 }
 Extremum min_clearance(const OracleCurve& c, std::span<const Zone> zones) {
   Extremum best{mp_inf(), Mp(0), -1};

@@ -217,6 +217,9 @@ double signed_distance_d(std::complex<double> p, const Zone& z);
 // Clearance: min over t of the signed distance from r(t) to the zone (negative: the path
 // enters it, by that depth); the minimum over all zones with the index attaining it.
 Extremum clearance(const OracleCurve& c, const Zone& z);
+// The search behind it, for any signed distance along a curve on t in [0, 1] (fd in binary64
+// to place the search, fm in MPFR).
+Extremum minimize_signed_distance(const std::function<double(double)>& fd, const std::function<Mp(const Mp&)>& fm);
 Extremum min_clearance(const OracleCurve& c, std::span<const Zone> zones);
 // The least signed distance from r(t) to the zones at a single parameter.
 Mp clearance_at(const OracleCurve& c, const Mp& t, std::span<const Zone> zones);

@@ -289,30 +289,8 @@ double prism_signed_distance_d(const std::array<double, 3>& q, const Prism& zone
 // As the planar clearance (mp_oracle.cpp): a uniform grid, then the grid refined 256-fold
 // around every sampled minimum that could be the least, each searched by golden section.
 Extremum spatial_clearance(const OracleSpatialCurve& c, const Prism& zone) {
-  const auto fd = [&](double t) { return prism_signed_distance_d(c.point_d(t), zone); };
-  const auto fm = [&](const Mp& t) { return prism_signed_distance(c.point(t), zone); };
-  std::vector<double> grid;
-  const int n = 4096;
-  for (int i = 0; i <= n; ++i) grid.push_back(static_cast<double>(i) / n);
-  const Extremum coarse = minimize_on_grid(grid, fd, fm);
-  std::vector<double> v(grid.size());
-  double best = std::numeric_limits<double>::infinity(), maxdiff = 0;
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    v[i] = fd(grid[i]);
-    best = std::min(best, v[i]);
-    if (i > 0) maxdiff = std::max(maxdiff, std::abs(v[i] - v[i - 1]));
-  }
-  std::vector<double> refined = grid;
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const bool lmin = (i == 0 || v[i] <= v[i - 1]) && (i + 1 == grid.size() || v[i] <= v[i + 1]);
-    if (!lmin || v[i] > best + 2 * maxdiff) continue;
-    const double a = grid[i == 0 ? 0 : i - 1], b = grid[std::min(i + 1, grid.size() - 1)];
-    for (int k = 1; k < 256; ++k) refined.push_back(a + (b - a) * k / 256);
-  }
-  std::sort(refined.begin(), refined.end());
-  refined.erase(std::unique(refined.begin(), refined.end()), refined.end());
-  const Extremum fine = minimize_on_grid(refined, fd, fm);
-  return fine.value < coarse.value ? fine : coarse;
+  return minimize_signed_distance([&](double t) { return prism_signed_distance_d(c.point_d(t), zone); },
+                                  [&](const Mp& t) { return prism_signed_distance(c.point(t), zone); });
 }
 Extremum min_spatial_clearance(const OracleSpatialCurve& c, std::span<const Prism> zones) {
   Extremum best{Mp(0), Mp(0), -1};
