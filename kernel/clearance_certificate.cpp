@@ -568,6 +568,10 @@ double PlanarZoneDistance::upper(const Complex<Interval>& q, const ExactPoint& e
 double PlanarZoneDistance::lower(const CurvePiece& piece, const ExactPoint& exact_start, double cap) const {
   return piece_lower(*g_, piece, exact_start, cap);
 }
+bool PlanarZoneDistance::is_disc() const { return g_->disc; }
+Complex<double> PlanarZoneDistance::centre() const { return g_->centre; }
+double PlanarZoneDistance::radius() const { return g_->radius; }
+const std::vector<Complex<double>>& PlanarZoneDistance::vertices() const { return g_->vertices; }
 bool PlanarZoneDistance::contains(const Complex<Rational>& q) const {
   if (g_->disc) {
     const Rational dx = q.re - Rational(g_->centre.re), dy = q.im - Rational(g_->centre.im), r(g_->radius);

@@ -75,6 +75,60 @@ struct Zone3 {
   AltitudeRange altitude;
 };
 
+using V3 = Vec3<Interval>;
+
+// Lower bound of the distance from the piece's control hull to a convex set S by the separating
+// axis u: the hull lies in {x : <x, u> >= lo} and S in {x : <x, u> <= support_S(u)}.
+double axis_bound(const SpatialPiece& p, const V3& u, const Interval& support) {
+  const Interval len = CGAL::sqrt(norm2(u));
+  if (!(len.inf() > 0) || !std::isfinite(support.sup())) return 0;
+  double lo = kInf;
+  for (int i = 0; i < 6; ++i) lo = std::min(lo, dot(V3(p.xy.p[i].re, p.xy.p[i].im, p.z[i]), u).inf());
+  return std::max(0.0, ((Interval(lo) - support) / len).inf());
+}
+
+// sup of u_z z over z in [floor, ceiling] (+infinity past a missing end).
+Interval altitude_support(const AltitudeRange& r, const Interval& uz) {
+  if (uz.inf() > 0) return std::isfinite(r.ceiling) ? uz * Interval(r.ceiling) : Interval(kInf);
+  if (uz.sup() < 0) return std::isfinite(r.floor) ? uz * Interval(r.floor) : Interval(kInf);
+  if (uz.inf() == 0 && uz.sup() == 0) return Interval(0);
+  return Interval(kInf);
+}
+
+// A second-order lower bound of dist(hull, P) where the nearest points of P are on its side
+// walls (the hull's projection is outside the footprint; a disc's solid cylinder is convex, so
+// there any piece qualifies, the bound being positive only for a hull outside it): separating axes from the wall's (cylinder's) point nearest the
+// piece's centre towards it. The bounds of h and v alone are only first order there, as their
+// extremes fall at different ends of a piece.
+double wall_bound(const SpatialPiece& p, const Zone3& z) {
+  const double cx = 0.5 * (p.xy.p[0].re.inf() + p.xy.p[5].re.inf()), cy = 0.5 * (p.xy.p[0].im.inf() + p.xy.p[5].im.inf());
+  const double cz = std::clamp(0.5 * (p.z[0].inf() + p.z[5].inf()), z.altitude.floor, z.altitude.ceiling);
+  const double mz = 0.5 * (p.z[0].inf() + p.z[5].inf());
+  if (z.footprint.is_disc()) {
+    const Complex<double> c = z.footprint.centre();
+    const double r = std::hypot(cx - c.re, cy - c.im);
+    if (!(r > 0)) return 0;
+    const double k = z.footprint.radius() / r;
+    const V3 u(Interval(cx - (c.re + k * (cx - c.re))), Interval(cy - (c.im + k * (cy - c.im))), Interval(mz - cz));
+    // sup over the cylinder: u_xy . c + R |u_xy| + sup u_z z.
+    const Interval support = u.x * Interval(c.re) + u.y * Interval(c.im) +
+                             Interval(z.footprint.radius()) * CGAL::sqrt(u.x * u.x + u.y * u.y) + altitude_support(z.altitude, u.z);
+    return axis_bound(p, u, support);
+  }
+  const auto& v = z.footprint.vertices();
+  double best = kInf;
+  for (std::size_t i = 0; i < v.size() && best > 0; ++i) {
+    const Complex<double> a = v[i], b = v[(i + 1) % v.size()];
+    const double ex = b.re - a.re, ey = b.im - a.im, len2 = ex * ex + ey * ey;
+    const double l = len2 > 0 ? std::clamp(((cx - a.re) * ex + (cy - a.im) * ey) / len2, 0.0, 1.0) : 0.0;
+    const V3 u(Interval(cx - (a.re + l * ex)), Interval(cy - (a.im + l * ey)), Interval(mz - cz));
+    // sup over the wall (a convex rectangle, or a strip): its edge's ends, and the altitude.
+    const Interval ends = max_of(u.x * Interval(a.re) + u.y * Interval(a.im), u.x * Interval(b.re) + u.y * Interval(b.im));
+    best = std::min(best, axis_bound(p, u, ends + altitude_support(z.altitude, u.z)));
+  }
+  return best;
+}
+
 // The curve exactly, built on first use.
 struct ExactCurve {
   const SpatialPHQuintic<double>& curve;
@@ -101,7 +155,12 @@ struct Bounds {
     const auto [lo, hi] = p.z_range();
     const double v = vertical_lower(z.altitude, lo, hi);
     if (v >= cap) return v;  // sd >= v when v > 0, whatever h
-    return combine(z.footprint.lower(p.xy, planar_at(p.a), cap), v, true);
+    const double h = z.footprint.lower(p.xy, planar_at(p.a), cap);
+    const double lb = combine(h, v, true);
+    if (z.altitude.unbounded() || lb >= cap || !(h > 0 || z.footprint.is_disc())) return lb;
+    // A positive wall bound also proves the hull outside the prism (for a disc, its only proof).
+    const double walls = wall_bound(p, z);
+    return walls > 0 ? std::max(lb, walls) : lb;
   }
   // Upper bound of sd at the piece's start point (its first control point).
   double point_upper(const SpatialPiece& p, const Zone3& z, double cap) const {

@@ -42,6 +42,12 @@ class PlanarZoneDistance {
   // a disc's boundary is not rational; empty for a disc).
   std::optional<Rational> boundary_distance2(const Complex<Rational>& q) const;
 
+  // The footprint's shape: a disc (centre, radius) or a polygon (vertices).
+  bool is_disc() const;
+  Complex<double> centre() const;
+  double radius() const;
+  const std::vector<Complex<double>>& vertices() const;
+
   struct Geometry;
   const Geometry& geometry() const { return *g_; }
 
