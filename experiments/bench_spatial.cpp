@@ -112,10 +112,10 @@ double cpu_seconds() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 template <class F>
-double seconds(const F& f) {
+double seconds(const F& f, const std::vector<SpatialPHQuintic<double>>& curves = paths()) {
   const double start = cpu_seconds();
   for (int r = 0; r < 20; ++r)
-    for (const auto& c : paths()) f(c);
+    for (const auto& c : curves) f(c);
   return cpu_seconds() - start;
 }
 void BM_SpatialRatio(benchmark::State& state) {
@@ -216,7 +216,7 @@ void BM_SpatialClearanceCertifiedEnclosure1e9(benchmark::State& state) {
 BENCHMARK(BM_SpatialClearanceCertifiedEnclosure1e9);
 
 void BM_SpatialClearanceRatio(benchmark::State& state) {
-  double decision = 0, enclosure = 0;
+  double decision = 0, enclosure = 0, safe_decision = 0;
   int agree = 0, safe = 0;
   for (auto _ : state) {
     const double sampled = seconds([](const auto& c) { benchmark::DoNotOptimize(sampled_clearance_ok(c, 1000)); });
@@ -224,12 +224,18 @@ void BM_SpatialClearanceRatio(benchmark::State& state) {
     enclosure = seconds([](const auto& c) { benchmark::DoNotOptimize(certify_spatial_clearance(c, prisms(), kMargin)); }) /
                 sampled;
     agree = safe = 0;
+    std::vector<SpatialPHQuintic<double>> safe_curves;
     for (const auto& c : paths()) {
       const bool certified = certified_clearance_ok(c);
       agree += certified == sampled_clearance_ok(c, 1000);
       safe += certified;
+      if (certified) safe_curves.push_back(c);
     }
+    // On the safe curves alone the sampled check cannot stop early.
+    safe_decision = seconds([](const auto& c) { benchmark::DoNotOptimize(certified_clearance_ok(c)); }, safe_curves) /
+                    seconds([](const auto& c) { benchmark::DoNotOptimize(sampled_clearance_ok(c, 1000)); }, safe_curves);
   }
+  state.counters["safe_decision_certified_over_sampled"] = safe_decision;
   state.counters["decision_certified_over_sampled"] = decision;
   state.counters["enclosure_certified_over_sampled"] = enclosure;
   state.counters["verdicts_agreeing"] = agree;
