@@ -2,6 +2,7 @@
 // copies with a vertical offset (decided exactly), straight paths crossing at different
 // altitudes (at equal and unequal speeds, and nearly meeting), and level planar paths (the
 // planar certificate as reference).
+#include "certificates.h"
 #include "spatial_separation.h"
 
 #include <gtest/gtest.h>
@@ -73,6 +74,25 @@ TEST(SpatialSeparation, NearlyMeetingAboveEachOther) {
   const SeparationCertificate refuted = certify_spatial_separation(a, b, 0x1p-19);
   EXPECT_FALSE(refuted.certified);
   EXPECT_TRUE(refuted.witness_time);
+}
+
+TEST(SpatialSeparation, LevelPathsAgreeWithThePlanarCertificate) {
+  // Two planar paths lifted to altitudes dz apart: the 3D distance is sqrt(planar^2 + dz^2) at
+  // every instant, so its minimum is sqrt(planar minimum^2 + dz^2).
+  const PHQuintic<double> bend({0, 0}, {1, 0.5}, {0.25, 1}, {-0.5, 1.25});
+  const PHQuintic<double> other({0.5, -0.25}, {1, 0}, {0.75, 0.75}, {0, 1});
+  const SeparationCertificate planar = certify_separation(bend, other, 0.0);
+  for (const double dz : {0.0, 0.75, 2.0}) {
+    const Path a{SpatialPHQuintic<double>::from_planar(bend, 10)};
+    const Path b{SpatialPHQuintic<double>::from_planar(other, 10 + dz)};
+    const SeparationCertificate s = certify_spatial_separation(a, b, 0.0);
+    EXPECT_LE(s.lower, std::hypot(planar.upper, dz) + 1e-12) << dz;
+    EXPECT_GE(s.upper, std::hypot(planar.lower, dz) - 1e-12) << dz;
+    EXPECT_LE(s.upper - s.lower, 1e-9);
+    const double least = std::hypot(0.5 * (planar.lower + planar.upper), dz);
+    EXPECT_TRUE(certify_spatial_separation(a, b, least * (1 - 1e-6)).certified) << dz;
+    EXPECT_FALSE(certify_spatial_separation(a, b, least * (1 + 1e-6)).certified) << dz;
+  }
 }
 
 TEST(SpatialSeparation, ChainsAndInputErrors) {
