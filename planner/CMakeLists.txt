@@ -3,6 +3,7 @@
 #   route/  one UAV's global route around the zones
 #   path/   one UAV's paths: candidates, searches over (c0, c5), chains, certified decisions
 #   fleet/  the fleet: the planning modes, common length, separation
+#   spatial/ spatial (3D) scenarios: the 3D length bound, the spatial planner
 #   plan.*, verify.*, sweep.* the entry points the CLI (app/) and the Python module call.
 
 # The built-in sample scenario is embedded in the binary at configure time.
@@ -27,6 +28,8 @@ add_library(phplan_planner STATIC
   fleet/deconfliction.cpp
   fleet/optimal_planner.cpp
   fleet/paper_pipeline.cpp
+  spatial/spatial_bound.cpp
+  spatial/spatial_planner.cpp
   plan.cpp
   verify.cpp
   sweep.cpp
@@ -38,7 +41,7 @@ set_target_properties(phplan_planner PROPERTIES EXPORT_NAME planner POSITION_IND
 target_include_directories(phplan_planner
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/io>
          $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/route> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/path>
-         $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/fleet>)
+         $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/fleet> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/spatial>)
 target_link_libraries(phplan_planner PUBLIC phplan_kernel nlohmann_json::nlohmann_json)
 # PROJ (ED-269 zone import) stays inside io/ed269_zones.cpp.
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)

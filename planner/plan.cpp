@@ -3,6 +3,7 @@
 #include "arrival_schedule.h"
 #include "ph_chain.h"
 #include "plan_stages.h"
+#include "spatial_planner.h"
 
 namespace phplan {
 
@@ -67,6 +68,7 @@ void attach_arrival_schedule(PlanReport& report, const Scenario& scenario) {
 }  // namespace
 
 PlanReport plan_scenario(const Scenario& scenario, const PlanOptions& options) {
+  if (scenario.spatial) return plan_spatial(scenario, options);
   const ZoneIndex zones(scenario.zones);
   std::vector<UavProblem> problems;
   for (std::size_t i = 0; i < scenario.uavs.size(); ++i)

@@ -127,6 +127,13 @@ std::string no_chain_reason(const UavProblem& problem, const std::vector<std::st
 
 }  // namespace
 
+std::optional<LengthAnchors> length_anchors(const UavProblem& problem, bool chains) {
+  FeasibleMap map = map_feasible(problem);
+  if (chains) map.chain = map.shortest ? better_chain(problem, *map.shortest) : problem.shortest_chain();
+  if (!map.flown()) return std::nullopt;
+  return LengthAnchors{*map.flown(), map.feasible};
+}
+
 PlanReport plan_optimal(const Scenario& scenario, const std::vector<UavProblem>& problems, const PlanOptions& options) {
   PlanReport report;
   report.scenario = scenario.name;

@@ -81,6 +81,9 @@ struct UavReport {
   std::optional<std::string> nearest_zone_id;  // written as clearance.nearest_zone
   std::optional<double> end_error;             // |p5 - goal|, computed
   std::optional<double> dubins_length;         // the Dubins shortest length for the same poses and rho
+  // Spatial: a lower bound on the 3D length of any path within the UAV's curvature and climb
+  // bounds (docs/math.md, "A 3D length bound"), written as `length_bound` with `length_over_bound`.
+  std::optional<double> length_bound;
   // (exact length - common_length) / common_length, computed exactly, then rounded.
   std::optional<double> common_length_deviation;
   std::optional<PaperOffsetReport> paper_offset_test;

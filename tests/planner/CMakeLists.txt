@@ -10,6 +10,7 @@ target_compile_definitions(planner_plan_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_C
 phplan_test(planner_ed269_zones_test ed269_zones_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_ed269_zones_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 phplan_test(planner_arrival_test arrival_test.cpp LIBS phplan_planner)
+phplan_test(planner_spatial_planner_test spatial_planner_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_arrival_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(planner_plan_test PRIVATE ${CMAKE_SOURCE_DIR}/experiments)  # stretch_cases.h
 
