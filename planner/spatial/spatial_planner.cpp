@@ -40,8 +40,10 @@ constexpr int kBisections = 10;
 constexpr int kFreeAngles = 48;
 // Pair tests the choice of separated alternatives may make (each pair of alternatives once).
 constexpr long kSeparationTests = 20000;
-// Decisions only need the sign: the clearance enclosure stops as soon as it is decided.
-constexpr double kDecisionTolerance = INFINITY;
+// Decisions need only the sign: enclosures as coarse as the planar decisions' (zone_index.cpp)
+// for clearance, none for separation (the subdivision stops once decided, as deconfliction's).
+double clearance_decision_tolerance(double required) { return std::max(1e-3, 0.05 * required); }
+constexpr double kSeparationDecisionTolerance = INFINITY;
 
 using SpatialPath = std::vector<SpatialPHQuintic<double>>;
 
@@ -108,7 +110,7 @@ bool decide(const SpatialPHQuintic<double>& c, const UavSpec& spec, const PrismS
   if (!decide_climb(c, spec.max_descent_deg, spec.max_climb_deg).holds) return ++tally.climb, false;
   if (!decide_spatial_curvature(c, 1 / spec.min_turn_radius).holds) return ++tally.curvature, false;
   const std::vector<Prism> near = prisms.near(std::span(&c, 1), spec.safety_margin);
-  if (!certify_spatial_clearance(c, near, spec.safety_margin, kDecisionTolerance).certified)
+  if (!certify_spatial_clearance(c, near, spec.safety_margin, clearance_decision_tolerance(spec.safety_margin)).certified)
     return ++tally.clearance, false;
   return true;
 }
@@ -265,7 +267,7 @@ class SpatialUav {
 // Separation of two paths at equal arc length, decided: boxes apart, else the certificate.
 bool separated(const SpatialPath& a, const SpatialPath& b, double required) {
   if (box_gap(path_box(a), path_box(b)) >= required) return true;
-  return certify_spatial_separation(a, b, required, kDecisionTolerance).certified;
+  return certify_spatial_separation(a, b, required, kSeparationDecisionTolerance).certified;
 }
 
 struct Choice {

@@ -1,0 +1,108 @@
+// Spatial fleets (docs/planner.md, "Spatial planning"): a generated family of 1-4 UAVs that change
+// altitude by up to half their climb budget, among discs and boxes with low ceilings or high
+// floors; each fleet planned as generated and with every zone made infinite (no floor, no
+// ceiling), so that flying over or under must pay off. Prints per case the status and
+// L / (3D length bound) of each UAV, then the solved counts and the median L / bound of both
+// variants and the CPU time per fleet. The generator is fixed-seed and portable (mt19937_64,
+// its raw output scaled by hand).
+// Usage: bench_spatial_fleets [CASES] (default 24)
+#include "plan.h"
+#include "spatial_chain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <numbers>
+#include <random>
+
+namespace {
+
+using namespace phplan;
+
+class Uniform {
+ public:
+  explicit Uniform(std::uint64_t seed) : rng_(seed) {}
+  double operator()(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(rng_() >> 11) * 0x1p-53; }
+
+ private:
+  std::mt19937_64 rng_;
+};
+
+Scenario spatial_fleet(std::uint64_t seed, int index) {
+  Uniform u(seed * 1000003 + index);
+  Scenario s;
+  s.name = "spatial-" + std::to_string(index);
+  s.spatial = true;
+  const int uavs = 1 + index % 4;
+  const double degree = std::numbers::pi / 180;
+  for (int i = 0; i < uavs; ++i) {
+    UavSpec a;
+    a.id = "U" + std::to_string(i);
+    a.min_turn_radius = 30;
+    a.safety_margin = 5;
+    const double y = 80.0 * i;
+    const double chord = u(300, 600), direction = u(-0.4, 0.4);
+    a.start = {0, y, u(-0.5, 0.5) + direction};
+    a.goal = {chord * std::cos(direction), y + chord * std::sin(direction), u(-0.5, 0.5) + direction};
+    a.start_heading_deg = a.start.heading / degree;
+    a.goal_heading_deg = a.goal.heading / degree;
+    a.start_z = 80 + u(-20, 20);
+    a.goal_z = a.start_z + u(-0.5, 0.5) * chord * std::tan(15 * degree);
+    s.uavs.push_back(a);
+  }
+  s.separation = uavs > 1 ? 10 : 0;
+  // Zones across the fleet's way, low (ceiling below the lower end) or high (floor above the higher).
+  const int zones = 1 + index % 3;
+  for (int j = 0; j < zones; ++j) {
+    const double cx = u(150, 300), cy = u(-40, 80.0 * uavs), r = u(20, 50);
+    if (j % 2 == 0) s.zones.push_back(DiscZone{{cx, cy}, r});
+    else s.zones.push_back(PolygonZone{{{cx - r, cy - r}, {cx + r, cy - r}, {cx + r, cy + r}, {cx - r, cy + r}}});
+    s.zone_ids.push_back("Z" + std::to_string(j));
+    s.zone_altitudes.push_back(u(0, 1) < 0.6 ? AltitudeRange{-INFINITY, u(10, 35)} : AltitudeRange{u(250, 300), INFINITY});
+  }
+  return s;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int cases = argc > 1 ? std::atoi(argv[1]) : 24;
+  constexpr std::uint64_t kSeed = 20261217;
+  int solved[2] = {0, 0};
+  std::vector<double> ratios[2];
+  double seconds = 0;
+  for (int i = 0; i < cases; ++i) {
+    Scenario s = spatial_fleet(kSeed, i);
+    for (int variant = 0; variant < 2; ++variant) {
+      if (variant == 1) s.zone_altitudes.assign(s.zones.size(), AltitudeRange{});
+      const std::clock_t start = std::clock();
+      const PlanReport r = plan_scenario(s, {});
+      if (variant == 0) seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+      std::printf("case %2d %s %-10s", i, variant == 0 ? "as given" : "infinite", r.status.c_str());
+      if (r.status == "solved") {
+        ++solved[variant];
+        for (const UavReport& u : r.uavs) {
+          const double ratio = to_double(spatial_chain_length(u.spatial_segments)) / *u.length_bound;
+          ratios[variant].push_back(ratio);
+          std::printf(" %s %.4f", u.id.c_str(), ratio);
+        }
+      } else {
+        std::printf(" %.120s", r.reason.value_or("").c_str());
+      }
+      std::printf("\n");
+    }
+  }
+  std::printf("as given: %d of %d fleets solved, median L / bound %.4f (%zu UAVs)\n", solved[0], cases, median(ratios[0]),
+              ratios[0].size());
+  std::printf("zones infinite: %d of %d fleets solved, median L / bound %.4f (%zu UAVs)\n", solved[1], cases,
+              median(ratios[1]), ratios[1].size());
+  std::printf("CPU seconds per fleet (as given): %.3f\n", seconds / cases);
+}
