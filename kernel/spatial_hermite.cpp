@@ -67,7 +67,7 @@ double spatial_hermite_length(const SpatialHermiteData& data, double phi0, doubl
 }
 
 PrescribedLengthHermite spatial_hermite_with_length(const V& p0, const V& p5, const V& t0, const V& t5, double length,
-                                                    double phi0, double phi2) {
+                                                    double phi0, double phi2, double speed_ratio) {
   check(p0, "p0");
   check(p5, "p5");
   const V dp = p5 - p0;
@@ -76,8 +76,13 @@ PrescribedLengthHermite spatial_hermite_with_length(const V& p0, const V& p5, co
     throw std::invalid_argument("length: expected a finite arc length above the chord " + std::to_string(chord));
   const V u0 = t0 / length_of(t0), u5 = t5 / length_of(t5);
   const Q r0 = hodograph_root(u0, phi0), r5 = hodograph_root(u5, phi2);
-  const double mu = (r0 * conj(r5)).a, k = 30 - 10 * mu;
-  const V w = 15.0 * (u0 + u5) - 5.0 * symmetric_product(r0, r5);
+  if (!(std::isfinite(speed_ratio) && speed_ratio > 0))
+    throw std::invalid_argument("speed_ratio: expected a finite number > 0");
+  // End speeds s and q s: |d0| + |d5| = s (1 + q), Re(A0 A2*) = s sqrt(q) mu, and the symmetric
+  // product scales by s sqrt(q), so the length stays linear in s apart from |alpha|.
+  const double q = speed_ratio, root_q = std::sqrt(q);
+  const double mu = (r0 * conj(r5)).a, k = 15 * (1 + q) - 10 * root_q * mu;
+  const V w = 15.0 * (u0 + q * u5) - (5 * root_q) * symmetric_product(r0, r5);
   // g(s) = |120 dp - s w|^2 - (120 L - s k)^2 = a s^2 + b s + c; g(0) < 0 <= g(120 L / k), and
   // a root there has 120 L - s k >= 0, i.e. is a root of the unsquared length equation.
   const double a = norm2(w) - k * k, b = 240 * (length * k - dot(dp, w)), c = 14400 * (chord * chord - length * length);
@@ -92,7 +97,7 @@ PrescribedLengthHermite spatial_hermite_with_length(const V& p0, const V& p5, co
       if (root > 0 && root <= s_max * (1 + 1e-12)) s = std::min(s, root);
   }
   if (!(s > 0 && std::isfinite(s))) throw std::invalid_argument("length: no end speed found (degenerate tangents)");
-  const SpatialHermiteData data{p0, p5, s * u0, s * u5};
+  const SpatialHermiteData data{p0, p5, s * u0, (q * s) * u5};
   return {spatial_hermite(data, phi0, phi2), s};
 }
 

@@ -29,9 +29,10 @@ Quaternion<double> hodograph_root(const Vec3<double>& d, double phi);
 SpatialPHQuintic<double> spatial_hermite(const SpatialHermiteData& data, double phi0, double phi2);
 double spatial_hermite_length(const SpatialHermiteData& data, double phi0, double phi2);  // the closed form
 
-// G1 data with a prescribed arc length: end points, unit end tangents t0, t5 and equal end
-// speeds s chosen so that the interpolant with angles phi0, phi2 has length L. With A0, A2
-// scaled by sqrt(s), alpha = 120 (p5 - p0) - s w and L = s (30 - 10 mu) / 120 + |alpha| / 120
+// G1 data with a prescribed arc length: end points, unit end tangents t0, t5 and end speeds s
+// and q s (q = speed_ratio > 0; 1: equal speeds, Farouki 2019) chosen so that the interpolant
+// with angles phi0, phi2 has length L. With A0, A2 scaled by sqrt(s), sqrt(q s),
+// alpha = 120 (p5 - p0) - s w and L = s (15 (1 + q) - 10 sqrt(q) mu) / 120 + |alpha| / 120
 // (mu = Re(U0 U2*) for the unit roots), so s is the least positive root of a quadratic, which
 // exists for every L > |p5 - p0| (docs/math.md). Throws std::invalid_argument otherwise.
 struct PrescribedLengthHermite {
@@ -40,7 +41,7 @@ struct PrescribedLengthHermite {
 };
 PrescribedLengthHermite spatial_hermite_with_length(const Vec3<double>& p0, const Vec3<double>& p5,
                                                     const Vec3<double>& t0, const Vec3<double>& t5, double length,
-                                                    double phi0, double phi2);
+                                                    double phi0, double phi2, double speed_ratio = 1);
 
 // The planar curve lifted at the constant flight-path angle gamma (radians, |gamma| < pi/2):
 // z = z0 + tan(gamma) s(t). A_k = (u_k + v_k k) Q with Q = sqrt(sec gamma)(cos(gamma/2) -

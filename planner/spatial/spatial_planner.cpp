@@ -38,6 +38,9 @@ constexpr int kBisections = 10;
 // The free angle difference of spatial_hermite_with_length (its shape depends on nothing else)
 // is swept over this many values.
 constexpr int kFreeAngles = 48;
+// End speed ratios |d5| / |d0| tried in turn at a prescribed length (equal speeds first): the
+// equal-speed interpolant bulges as the length grows; unequal speeds reach further.
+constexpr double kSpeedRatios[] = {1, 2.0 / 3, 1.5, 0.5, 2, 1.0 / 3, 3};
 // Pair tests the choice of separated alternatives may make (each pair of alternatives once).
 constexpr long kSeparationTests = 20000;
 // Decisions need only the sign: enclosures as coarse as the planar decisions' (zone_index.cpp)
@@ -133,25 +136,27 @@ std::vector<SpatialPHQuintic<double>> hermite_paths(const UavSpec& spec, const P
   const Vec3<double> t0 = direction(spec.start.heading, spec.start_climb_deg);
   const Vec3<double> t5 = direction(spec.goal.heading, spec.goal_climb_deg);
   std::vector<SpatialPHQuintic<double>> out;
-  std::vector<int> taken;
   if (!(length > std::sqrt(norm2(p5 - p0)))) return out;
-  for (int m : angle_order()) {
-    // Spread: no two alternatives at neighbouring angles.
-    if (std::any_of(taken.begin(), taken.end(), [&](int o) { return std::abs(o - m) < 2; })) continue;
-    SpatialPHQuintic<double> c;
-    try {
-      c = spatial_hermite_with_length(p0, p5, t0, t5, length, 0, free_angle(m)).curve;
-    } catch (const std::invalid_argument&) {
-      continue;
+  for (double ratio : kSpeedRatios) {
+    std::vector<int> taken;
+    for (int m : angle_order()) {
+      // Spread: no two alternatives of one speed ratio at neighbouring angles.
+      if (std::any_of(taken.begin(), taken.end(), [&](int o) { return std::abs(o - m) < 2; })) continue;
+      SpatialPHQuintic<double> c;
+      try {
+        c = spatial_hermite_with_length(p0, p5, t0, t5, length, 0, free_angle(m), ratio).curve;
+      } catch (const std::invalid_argument&) {
+        continue;
+      }
+      if (!(std::abs(rounded_length(std::span(&c, 1)) - length) <= kCommonLengthTolerance * length)) {
+        ++tally.length;
+        continue;
+      }
+      if (!decide(c, spec, prisms, tally)) continue;
+      out.push_back(c);
+      taken.push_back(m);
+      if (static_cast<int>(out.size()) >= count) return out;
     }
-    if (!(std::abs(rounded_length(std::span(&c, 1)) - length) <= kCommonLengthTolerance * length)) {
-      ++tally.length;
-      continue;
-    }
-    if (!decide(c, spec, prisms, tally)) continue;
-    out.push_back(c);
-    taken.push_back(m);
-    if (static_cast<int>(out.size()) >= count) break;
   }
   return out;
 }

@@ -90,17 +90,18 @@ TEST(SpatialHermite, PrescribedLengthIsMetForAnyLengthAboveTheChord) {
   for (int i = 0; i < 20; ++i) {
     const SpatialHermiteData d = random_hermite_data(rng);
     const double chord = std::sqrt(norm2(d.p5 - d.p0));
-    for (double factor : {1.0001, 1.1, 2.0, 7.0}) {
-      const double L = factor * chord;
-      const auto r = spatial_hermite_with_length(d.p0, d.p5, d.d0, d.d5, L, 0.3 * i, 0.5);
-      const Rational exact = r.curve.convert<Rational>().arc_length();
-      EXPECT_LE(relative_gap(exact, L), 1e-12) << "factor " << factor;
-      EXPECT_LE(spatial_end_point_error(r.curve, d.p5), 1e-11 * std::max(1.0, L));
-      // The end tangents point along the data's, at speed s.
-      const V t0 = d.d0 / std::sqrt(norm2(d.d0)), t5 = d.d5 / std::sqrt(norm2(d.d5));
-      EXPECT_LE(derivative_error(r.curve, 0, r.end_speed * t0), 1e-12 * std::max(1.0, r.end_speed));
-      EXPECT_LE(derivative_error(r.curve, 1, r.end_speed * t5), 1e-12 * std::max(1.0, r.end_speed));
-    }
+    for (double factor : {1.0001, 1.1, 2.0, 7.0})
+      for (double ratio : {1.0, 0.4, 2.5}) {
+        const double L = factor * chord;
+        const auto r = spatial_hermite_with_length(d.p0, d.p5, d.d0, d.d5, L, 0.3 * i, 0.5, ratio);
+        const Rational exact = r.curve.convert<Rational>().arc_length();
+        EXPECT_LE(relative_gap(exact, L), 1e-12) << "factor " << factor << ", ratio " << ratio;
+        EXPECT_LE(spatial_end_point_error(r.curve, d.p5), 1e-11 * std::max(1.0, L));
+        // The end tangents point along the data's, at speeds s and ratio x s.
+        const V t0 = d.d0 / std::sqrt(norm2(d.d0)), t5 = d.d5 / std::sqrt(norm2(d.d5));
+        EXPECT_LE(derivative_error(r.curve, 0, r.end_speed * t0), 1e-12 * std::max(1.0, r.end_speed));
+        EXPECT_LE(derivative_error(r.curve, 1, (ratio * r.end_speed) * t5), 1e-12 * std::max(1.0, ratio * r.end_speed));
+      }
   }
   const SpatialHermiteData d = random_hermite_data(rng);
   EXPECT_THROW(spatial_hermite_with_length(d.p0, d.p5, d.d0, d.d5, 0.5 * std::sqrt(norm2(d.p5 - d.p0)), 0, 0),
