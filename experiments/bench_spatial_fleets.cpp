@@ -1,5 +1,5 @@
-// Spatial fleets (docs/planner.md, "Spatial planning"): a generated family of 1-4 UAVs that change
-// altitude by up to half their climb budget, among discs and boxes with low ceilings or high
+// Spatial fleets (docs/planner.md, "Spatial planning"): a generated family of 1-4 UAVs with chords
+// within 8 % of each other that change altitude by up to half their climb budget, among discs and boxes with low ceilings or high
 // floors; each fleet planned as generated and with every zone made infinite (no floor, no
 // ceiling), so that flying over or under must pay off. Prints per case the status and
 // L / (3D length bound) of each UAV, then the solved counts and the median L / bound of both
@@ -37,13 +37,14 @@ Scenario spatial_fleet(std::uint64_t seed, int index) {
   s.spatial = true;
   const int uavs = 1 + index % 4;
   const double degree = std::numbers::pi / 180;
+  const double base = u(300, 600);  // simultaneous arrival: chords within 8 % of each other
   for (int i = 0; i < uavs; ++i) {
     UavSpec a;
     a.id = "U" + std::to_string(i);
     a.min_turn_radius = 30;
     a.safety_margin = 5;
     const double y = 80.0 * i;
-    const double chord = u(300, 600), direction = u(-0.4, 0.4);
+    const double chord = base * u(0.92, 1.08), direction = u(-0.4, 0.4);
     a.start = {0, y, u(-0.5, 0.5) + direction};
     a.goal = {chord * std::cos(direction), y + chord * std::sin(direction), u(-0.5, 0.5) + direction};
     a.start_heading_deg = a.start.heading / degree;

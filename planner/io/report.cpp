@@ -209,6 +209,10 @@ J uav_json(const UavReport& u) {
     j["dubins_length"] = number<J>(*u.dubins_length);
     j["length_over_dubins"] = number<J>(length / *u.dubins_length);
   }
+  if (u.length_bound) {
+    j["length_bound"] = number<J>(*u.length_bound);
+    j["length_over_bound"] = number<J>(length / *u.length_bound);
+  }
   if (u.common_length_deviation) j["common_length_deviation"] = number<J>(*u.common_length_deviation);
   if (u.curvature) j["curvature"] = curvature_json<J>(*u.curvature);
   if (u.clearance) j["clearance"] = clearance_json<J>(*u.clearance, u.nearest_zone_id);
@@ -450,7 +454,7 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   keys(j, p, strict,
        {"id", "status", "reason", "c0", "c5", "start", "preimage", "segments", "bezier", "length", "end_error",
         "dubins_length", "length_over_dubins", "common_length_deviation", "curvature", "clearance",
-        "paper_offset_test", "search", "speed", "arrival_time", "climb"});
+        "paper_offset_test", "search", "speed", "arrival_time", "climb", "length_bound", "length_over_bound"});
   UavReport u;
   u.id = string(required(j, p, "id"), member(p, "id"));
   if (const json* v = optional(j, "status")) u.status = string(*v, member(p, "status"));
@@ -476,7 +480,8 @@ UavReport parse_uav(const json& j, const std::string& p, bool strict) {
   if (const json* v = optional(j, "arrival_time")) u.arrival_time = finite_number(*v, member(p, "arrival_time"));
   if (const json* v = optional(j, "end_error")) u.end_error = real(*v, member(p, "end_error"));
   if (const json* v = optional(j, "dubins_length")) u.dubins_length = real(*v, member(p, "dubins_length"));
-  for (const char* derived : {"length_over_dubins", "common_length_deviation"})
+  if (const json* v = optional(j, "length_bound")) u.length_bound = real(*v, member(p, "length_bound"));
+  for (const char* derived : {"length_over_dubins", "length_over_bound", "common_length_deviation"})
     if (const json* v = optional(j, derived)) real(*v, member(p, derived));
   // What the planner saw while searching: informative, not part of the curve's claims.
   for (const char* informative : {"paper_offset_test", "search"})
