@@ -13,7 +13,8 @@
 // Compatible extensions to the spec's shape (docs/formats.md): curvature and clearance carry
 // `nodes`, `exact_fallback` and (on failure) `witness_t`; separation carries `nodes` and
 // `witness_s` (when known); the report carries `mode`; a UAV carries `status`, `reason`,
-// `dubins_length`, `length_over_dubins`, `common_length_deviation`, `paper_offset_test` and
+// `dubins_length`, `length_over_dubins` (spatial: `length_bound`, `length_over_bound`),
+// `common_length_deviation`, `paper_offset_test` and
 // `search`; with an arrival schedule (report.md) the report carries `arrival_time` and a UAV
 // `speed` and `arrival_time`; a multi-segment path's `curvature`/`clearance` carry `segment` (the segment of the
 // witness or extreme) and its `segments` entries carry `bezier`, `length` and their own

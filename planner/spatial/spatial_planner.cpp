@@ -565,9 +565,15 @@ PlanReport plan_spatial(const Scenario& scenario, const PlanOptions& options) {
     report.status = "infeasible";
     report.reason = reason;
     for (std::size_t i = 0; i < uavs.size(); ++i) {
+      // A UAV with a path shows its shortest; one without, its least violating candidate.
       const bool failed = std::find(short_of.begin(), short_of.end(), i) != short_of.end();
       SpatialPath shown;
-      if (const auto& c = uavs[i]->least_violating()) shown = {*c};
+      if (!failed) {
+        auto own = uavs[i]->paths_of_length(*uavs[i]->least_length(), 1, options.chains);
+        if (!own.empty()) shown = std::move(own.front());
+      } else if (const auto& c = uavs[i]->least_violating()) {
+        shown = {*c};
+      }
       if (shown.empty()) continue;  // no curve could be built at all: the reason says so
       UavReport u = certify_path(uavs[i]->spec(), std::move(shown), prisms, scenario.zone_ids);
       u.status = failed ? "infeasible" : "solved";

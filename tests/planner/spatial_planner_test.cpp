@@ -217,20 +217,24 @@ TEST(SpatialPlanner, ClimbWithinBoundsAndClimbingEnds) {
   EXPECT_LT(r.uavs[1].climb->lower, -3);  // it descends more steeply than it starts
 }
 
-// 300 up over a chord of 100 horizontally with 15 deg at most: no single quintic within reach
-// (none of length up to six times the bound); infeasible, the reason names the climb bound.
+// 300 up over a chord of 100 horizontally with 15 deg at most: no single quintic of the searched
+// end speeds keeps the climb bound; infeasible, the reason names the climb bound.
 TEST(SpatialPlanner, UnreachableClimbIsInfeasibleWithItsReason) {
   UavSpec a = uav("A", 0, 0, 0, 0, 100, 0, 300, 0, 20, 5);
-  const PlanReport r = plan(spatial("too-steep", {a}));
+  UavSpec b = uav("B", 0, 100, 0, 0, 300, 100, 20, 0, 20, 5);  // an easy one beside it
+  const PlanReport r = plan(spatial("too-steep", {a, b}));
   EXPECT_EQ(r.status, "infeasible");
   ASSERT_TRUE(r.reason);
   EXPECT_NE(r.reason->find("A: no certified spatial path found"), std::string::npos) << *r.reason;
   EXPECT_NE(r.reason->find("climb bound [-15, 15] deg"), std::string::npos) << *r.reason;
   EXPECT_FALSE(r.common_length);
-  ASSERT_EQ(r.uavs.size(), 1u);
+  ASSERT_EQ(r.uavs.size(), 2u);
   EXPECT_EQ(r.uavs[0].status, "infeasible");
   ASSERT_TRUE(r.uavs[0].climb);
   EXPECT_FALSE(r.uavs[0].climb->certified);
+  // The other UAV shows its shortest path, certified.
+  EXPECT_EQ(r.uavs[1].status, "solved");
+  expect_certified(r.uavs[1], b);
 }
 
 // Two UAVs whose horizontal projections cross: one level at 50, one climbing over it from 90
