@@ -13,7 +13,8 @@
 // Compatible extensions to the spec's shape (docs/formats.md): curvature and clearance carry
 // `nodes`, `exact_fallback` and (on failure) `witness_t`; separation carries `nodes` and
 // `witness_s` (when known); the report carries `mode`; a UAV carries `status`, `reason`,
-// `dubins_length`, `length_over_dubins`, `common_length_deviation`, `paper_offset_test` and
+// `dubins_length`, `length_over_dubins` (spatial: `length_bound`, `length_over_bound`),
+// `common_length_deviation`, `paper_offset_test` and
 // `search`; with an arrival schedule (report.md) the report carries `arrival_time` and a UAV
 // `speed` and `arrival_time`; a multi-segment path's `curvature`/`clearance` carry `segment` (the segment of the
 // witness or extreme) and its `segments` entries carry `bezier`, `length` and their own
@@ -81,6 +82,9 @@ struct UavReport {
   std::optional<std::string> nearest_zone_id;  // written as clearance.nearest_zone
   std::optional<double> end_error;             // |p5 - goal|, computed
   std::optional<double> dubins_length;         // the Dubins shortest length for the same poses and rho
+  // Spatial: a lower bound on the 3D length of any path within the UAV's curvature and climb
+  // bounds (docs/math.md, "A 3D length bound"), written as `length_bound` with `length_over_bound`.
+  std::optional<double> length_bound;
   // (exact length - common_length) / common_length, computed exactly, then rounded.
   std::optional<double> common_length_deviation;
   std::optional<PaperOffsetReport> paper_offset_test;
