@@ -99,8 +99,10 @@ phplan_plan_test(merge_schedule 0 VERIFY ARGS ${data}/merge-8.json --speed 3 --n
                  FILES report.json M1.csv M8.csv OUTPUT "warning: --speed ignored.*solved, arrival time")
 phplan_plan_test(paper_schedule 2 NOTHING ARGS ${data}/merge-8.json --mode paper OUTPUT "uavs\\[1\\]\\.arrival_offset: paper mode")
 # A spatial scenario (the spec's example with a second, level UAV crossing it): planned in 3D
-# over the stadium and under the control zone; paper mode refuses it, naming the option.
-phplan_plan_test(spatial 0 ARGS ${data}/over-the-low-zone.json --no-figures
-                 FILES report.json scenario.json UAV1.csv UAV2.csv OUTPUT "solved, common length")
+# over the stadium and under the control zone, verified, with its three figures; paper mode
+# refuses it, naming the option.
+phplan_plan_test(spatial 0 VERIFY ARGS ${data}/over-the-low-zone.json
+                 FILES report.json scenario.json UAV1.csv UAV2.csv plan.png profiles.png plan3d.png
+                 OUTPUT "solved, common length")
 phplan_plan_test(spatial_paper 2 NOTHING ARGS ${data}/over-the-low-zone.json --mode paper OUTPUT "--mode: a spatial scenario")
 phplan_plan_test(unsafe_start 2 NOTHING ARGS ${data}/near-zone-scenario.json OUTPUT "uavs\\[1\\]\\.start: .*no path can be safe")
