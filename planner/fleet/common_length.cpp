@@ -21,6 +21,10 @@ constexpr double kDistinct = 0.15;
 // Alternatives kept per UAV for separation, samples per path when choosing among them.
 constexpr int kAlternatives = 8;
 constexpr int kSeparationSamples = 256;
+// When the quintics alone deconflict nothing: chains of the same length (detours either side
+// at different points along the path, wider turns, other routes) added for each UAV of a
+// conflicting pair, whose different shapes reach a crossing at different times.
+constexpr std::size_t kShapeAlternatives = 6;
 // Raising the common length: steps, their ratio, bisections after the first success.
 constexpr int kLengthenings = 6;
 constexpr double kLengthening = 1.03;
@@ -50,7 +54,7 @@ double sampled_distance(const std::vector<Complex<double>>& a, const std::vector
 
 struct SeparatedChoice {
   std::vector<std::size_t> chosen;  // per UAV; empty when no conflict-free combination was found
-  std::size_t deconflicted = 0;     // pairs that needed it (their first choices conflict)
+  std::vector<std::pair<int, int>> deconflicted;  // pairs that needed it (some combination conflicts)
   std::pair<int, int> hardest{-1, -1};  // without a combination: the pair that blocked most
 };
 
@@ -95,9 +99,9 @@ SeparatedChoice choose_separated(const std::vector<std::vector<Candidate>>& alte
         .certified;
   };
   const Deconfliction d = deconflict(problem);
-  if (d.chosen) return {*d.chosen, d.deconflicted.size(), {-1, -1}};
+  if (d.chosen) return {*d.chosen, d.deconflicted, {-1, -1}};
   // A failed search has failed some test, and only close pairs are tested: it blames one.
-  return {{}, d.deconflicted.size(), d.hardest};
+  return {{}, d.deconflicted, d.hardest};
 }
 
 }  // namespace
@@ -181,8 +185,20 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
     if (!a.short_of.empty() || !(separation > 0)) return a;
     std::vector<double> stretch;  // x / x is exactly 1: arriving last, a UAV samples its own length
     for (std::size_t i = 0; i < n; ++i) stretch.push_back((time + schedule.latest_offset()) / schedule.arrival(i, time));
-    const SeparatedChoice choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
-    a.deconflicted_pairs = choice.deconflicted;
+    SeparatedChoice choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
+    if (choice.chosen.empty() && options.mode == PlanMode::optimal && options.chains) {
+      std::vector<bool> widen(n, false);
+      for (const auto& [p, q] : choice.deconflicted) widen[p] = widen[q] = true;
+      bool widened = false;
+      for (std::size_t i = 0; i < n; ++i)
+        if (widen[i])
+          for (Candidate& c : problems[i].chains_of_length(anchors[i].shortest, a.lengths[i], kShapeAlternatives)) {
+            a.alternatives[i].push_back(std::move(c));
+            widened = true;
+          }
+      if (widened) choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
+    }
+    a.deconflicted_pairs = choice.deconflicted.size();
     if (!choice.chosen.empty()) a.chosen = choice.chosen;
     // Without a combination the first choices are reported: their failing pairs and minimum.
     std::vector<std::span<const PHQuintic<double>>> paths;

@@ -238,14 +238,25 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
 }
 
 std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double target) const {
+  std::vector<Candidate> found = chains_of_length(c, target, 1);
+  if (found.empty()) return std::nullopt;
+  return std::move(found.front());
+}
+
+std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double target, std::size_t count) const {
+  std::vector<Candidate> found;
+  // Each primitive's solutions are kept until `count` are found.
+  const auto keep = [&](std::optional<Candidate> done) {
+    if (done) found.push_back(std::move(*done));
+    return found.size() >= count;
+  };
   const double rho = spec_.min_turn_radius;
   const auto excess = [&](const PHQuintic<double>& s) { return segment_excess(s, kRefineMargin); };
   const auto solved = [&](const ChainCandidate& chain) -> std::optional<Candidate> {
     const auto exact = solve_chain_length(chain, target, kCommonLengthTolerance, kappa_max(), rho, excess);
     return exact ? certified_chain(*exact) : std::nullopt;
   };
-  if (c.chain)
-    if (auto done = solved(*c.chain)) return done;
+  if (c.chain && keep(solved(*c.chain))) return found;
   // A detour: a via pose on the path (at half, then a third and two thirds of its length, then
   // the middle of the chord), heading along it, pushed out along the normal (either side), its
   // offset bisected until the skeleton (Dubins legs of 1.05 rho) is nearly the target long; then
@@ -291,7 +302,7 @@ std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double 
       if (!knots) continue;
       const auto chain = fit_chain(*knots, kappa_max());
       if (!chain) continue;
-      if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
+      if (keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
     }
   // Wider turns: a Dubins word's skeleton length grows continuously with its radius (where the
   // word exists); the radius bisected until it is nearly the target long, shortest words first.
@@ -338,10 +349,13 @@ std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double 
         const auto exact = solve_by_secant(hi, chain->length - target, r_hi, longer->length - target, kCommonLengthTolerance * target,
                                            chain_at, [&](const ChainCandidate& c) { return c.length - target; });
         if (exact && total_chain_excess(*exact, excess) == 0)
-          if (auto done = certified_chain(*exact)) return done;
+          if (auto done = certified_chain(*exact)) {
+            if (keep(std::move(done))) return found;
+            continue;
+          }
       }
     }
-    if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
+    if (keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
   }
   // The other route classes around the zones (longer ways round), each refined towards the
   // target and solved to it.
@@ -349,10 +363,9 @@ std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double 
     if (r.corners.empty() || r.length > target) continue;
     const auto knots = route_knots(route_poses(r, from, to), radius);
     const auto chain = knots ? fit_chain(*knots, kappa_max()) : std::nullopt;
-    if (chain)
-      if (auto done = solved(refine_chain(*chain, kappa_max(), rho, excess, target))) return done;
+    if (chain && keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
   }
-  return std::nullopt;
+  return found;
 }
 
 UavReport UavProblem::certify(const Candidate& c, const std::vector<std::string>& zone_ids, bool with_paper_test) const {

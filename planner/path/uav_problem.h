@@ -74,6 +74,10 @@ class UavProblem {
   // chain; a detour through a via pose pushed out from `c`'s path; a Dubins skeleton with wider
   // turns; a chain on another route class around the zones.
   std::optional<Candidate> chain_of_length(const Candidate& c, double target) const;
+  // Up to `count` such chains, from the primitives in the same order (each detour base and side,
+  // each wider word, each route class gives at most one): alternatives of one length whose
+  // shapes differ, for deconfliction.
+  std::vector<Candidate> chains_of_length(const Candidate& c, double target, std::size_t count) const;
 
   // The report entry: certificates with their 1e-9 enclosures, end error, the Dubins length;
   // the paper's offset test too when asked. status/reason are the caller's.
