@@ -4,9 +4,13 @@
 // cases solved (each solved plan re-verified by `verify_report`, so "solved" is certified),
 // median plan time, median common length over the fleet's Dubins lower bound (the longest
 // UAV's Dubins length: no UAV can fly less), and the pairs that needed deconfliction.
-// Usage: bench_swarms [CASES_PER_FAMILY] (default 10) [--markdown].
+// Usage: bench_swarms [CASES_PER_FAMILY] (default 10) [--family NAME]... [--write DIR] [--markdown];
+// with --family, only the named families (random, manoeuvre, transition, cross, grid,
+// converge); with --write, each case's scenario file is written to DIR/<name>.json too (to
+// replay one with `phplan plan`).
 #include "dubins.h"
 #include "plan.h"
+#include "report.h"
 #include "swarm_families.h"
 #include "verify.h"
 
@@ -16,6 +20,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <map>
+#include <set>
+#include <string>
 #include <vector>
 
 namespace {
@@ -40,7 +46,8 @@ double fleet_dubins_bound(const Scenario& s) {
   return bound;
 }
 
-void run(const bench::SwarmCase& c, Tally& t) {
+void run(const bench::SwarmCase& c, Tally& t, const std::string& write_dir) {
+  if (!write_dir.empty()) write_json_file_atomically(write_dir + "/" + c.scenario.name + ".json", c.json);
   ++t.cases;
   const auto start = std::chrono::steady_clock::now();
   const PlanReport report = plan_scenario(c.scenario, {});
@@ -63,15 +70,23 @@ void run(const bench::SwarmCase& c, Tally& t) {
 
 int main(int argc, char** argv) {
   const int per_family = argc > 1 && argv[1][0] != '-' ? std::atoi(argv[1]) : 10;
-  const bool markdown = argc > 1 && !std::strcmp(argv[argc - 1], "--markdown");
+  bool markdown = false;
+  std::set<std::string> only;
+  std::string write_dir;
+  for (int a = 1; a < argc; ++a) {
+    if (!std::strcmp(argv[a], "--markdown")) markdown = true;
+    if (!std::strcmp(argv[a], "--family") && a + 1 < argc) only.insert(argv[++a]);
+    if (!std::strcmp(argv[a], "--write") && a + 1 < argc) write_dir = argv[++a];
+  }
+  const auto wanted = [&](const char* family) { return only.empty() || only.count(family); };
   std::map<std::string, Tally> tallies;
   for (int n : {5, 10})
     for (const char* family : {"random", "manoeuvre", "transition"})
-      for (int k = 0; k < per_family; ++k)
-        run(bench::dubins_fleet_case(family, n, k, 2026), tallies[std::string(family) + " N=" + std::to_string(n)]);
+      for (int k = 0; k < per_family && wanted(family); ++k)
+        run(bench::dubins_fleet_case(family, n, k, 2026), tallies[std::string(family) + " N=" + std::to_string(n)], write_dir);
   for (const auto& [family, n] : {std::pair{"cross", 16}, {"grid", 16}, {"converge", 8}})
-    for (int k = 0; k < per_family; ++k)
-      run(bench::crossing_case(family, n, k), tallies[std::string(family) + " N=" + std::to_string(n)]);
+    for (int k = 0; k < per_family && wanted(family); ++k)
+      run(bench::crossing_case(family, n, k), tallies[std::string(family) + " N=" + std::to_string(n)], write_dir);
 
   const char* row = markdown ? "| %-16s | %5d | %7.0f %% | %9.2f | %10.3f | %12.1f | %7d |\n"
                              : "%-18s %5d %8.0f %% %10.2f %11.3f %13.1f %8d\n";

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -44,6 +45,10 @@ constexpr double kGoodChain = 1.1;
 // Detours for a chain of a given length: the skeleton's radius in turn radii, and how much
 // shorter than the target the skeleton is made (the chain then grows to the target).
 constexpr double kDetourInflation = 1.05, kDetourShortfall = 0.02;
+// The detour skeletons' radii, roomiest first: with length to spend, wide turns are fitted by
+// quintics within the curvature bound at once, where the tight skeleton's arcs are overshot
+// (a long straight stretched 1.1-1.25x failed on 1.05 rho alone); 1.05 rho where there is no room.
+constexpr double kDetourRadii[] = {3, kDetourInflation};
 // Where on the path a detour's via pose is pushed out from (fractions of its length).
 constexpr double kDetourAt[] = {0.5, 1.0 / 3, 2.0 / 3};
 // Wider turns: the skeleton's radius doubled at most this many times to pass the target.
@@ -259,8 +264,8 @@ std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double t
   if (c.chain && keep(solved(*c.chain))) return found;
   // A detour: a via pose on the path (at half, then a third and two thirds of its length, then
   // the middle of the chord), heading along it, pushed out along the normal (either side), its
-  // offset bisected until the skeleton (Dubins legs of 1.05 rho) is nearly the target long; then
-  // the chain on it is brought to the target.
+  // offset bisected until the skeleton (Dubins legs of kDetourRadii) is nearly the target long;
+  // then the chain on it is brought to the target.
   const Pose& from = spec_.start;
   const Pose& to = spec_.goal;
   const double radius = kDetourInflation * rho;
@@ -277,33 +282,40 @@ std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double t
     bases.push_back({path[k.segment].point(k.t), {-tangent.im, tangent.re}, std::atan2(tangent.im, tangent.re)});
   }
   const double dx = to.x - from.x, dy = to.y - from.y, chord = std::max(std::hypot(dx, dy), 1e-300);
-  bases.push_back({{0.5 * (from.x + to.x), 0.5 * (from.y + to.y)}, {-dy / chord, dx / chord}, std::atan2(dy, dx)});
+  const Base middle{{0.5 * (from.x + to.x), 0.5 * (from.y + to.y)}, {-dy / chord, dx / chord}, std::atan2(dy, dx)};
+  // On a straight path the chord's middle is the path's: the same detours twice.
+  if (std::hypot(middle.at.re - bases.front().at.re, middle.at.im - bases.front().at.im) > 1e-9 * chord ||
+      std::abs(std::remainder(middle.heading - bases.front().heading, 2 * std::numbers::pi)) > 1e-9)
+    bases.push_back(middle);
   const double wanted = (1 - kDetourShortfall) * target;
-  for (const Base& base : bases)
-    for (double side : {1.0, -1.0}) {
-      const auto route_at = [&](double offset) {
-        const Complex<double> via = base.at + (side * offset) * base.normal;
-        return std::vector<Pose>{from, {via.re, via.im, base.heading}, to};
-      };
-      const auto skeleton_length = [&](double offset) {
-        const auto route = route_at(offset);
-        return dubins_shortest_path(route[0], route[1], radius).length() + dubins_shortest_path(route[1], route[2], radius).length();
-      };
-      double lo = 0, hi = target;  // a detour of the target's size is longer than the target
-      if (skeleton_length(hi) < wanted) continue;
-      for (int k = 0; k < 50 && hi - lo > 1e-6 * rho; ++k) {
-        const double mid = 0.5 * (lo + hi);
-        (skeleton_length(mid) < wanted ? lo : hi) = mid;
+  for (const double inflation : kDetourRadii) {
+    const double radius = inflation * rho;
+    for (const Base& base : bases)
+      for (double side : {1.0, -1.0}) {
+        const auto route_at = [&](double offset) {
+          const Complex<double> via = base.at + (side * offset) * base.normal;
+          return std::vector<Pose>{from, {via.re, via.im, base.heading}, to};
+        };
+        const auto skeleton_length = [&](double offset) {
+          const auto route = route_at(offset);
+          return dubins_shortest_path(route[0], route[1], radius).length() + dubins_shortest_path(route[1], route[2], radius).length();
+        };
+        double lo = 0, hi = target;  // a detour of the target's size is longer than the target
+        if (skeleton_length(hi) < wanted) continue;
+        for (int k = 0; k < 50 && hi - lo > 1e-6 * rho; ++k) {
+          const double mid = 0.5 * (lo + hi);
+          (skeleton_length(mid) < wanted ? lo : hi) = mid;
+        }
+        // Where the skeleton jumps past the target (a Dubins leg switching to a loop), the chain
+        // cannot shrink to it.
+        if (skeleton_length(hi) > target) continue;
+        const auto knots = route_knots(route_at(hi), radius);
+        if (!knots) continue;
+        const auto chain = fit_chain(*knots, kappa_max());
+        if (!chain) continue;
+        if (keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
       }
-      // Where the skeleton jumps past the target (a Dubins leg switching to a loop), the chain
-      // cannot shrink to it.
-      if (skeleton_length(hi) > target) continue;
-      const auto knots = route_knots(route_at(hi), radius);
-      if (!knots) continue;
-      const auto chain = fit_chain(*knots, kappa_max());
-      if (!chain) continue;
-      if (keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
-    }
+  }
   // Wider turns: a Dubins word's skeleton length grows continuously with its radius (where the
   // word exists); the radius bisected until it is nearly the target long, shortest words first.
   std::vector<std::pair<double, DubinsWord>> words;
