@@ -9,6 +9,7 @@ add_library(phplan_kernel STATIC
   curvature_certificate.cpp
   clearance_certificate.cpp
   separation_certificate.cpp
+  separation_exact.cpp
   paper_offset_test.cpp
   ph_chain.cpp
   spatial_certificates.cpp

@@ -76,8 +76,11 @@ struct SeparationCertificate {
   // On failure, the instant of the closest approach found (the distance there is < required):
   // witness_time is the time tau, witness_s = v_a tau (rounded), a's arc length then (at unit
   // speeds the two agree).
+  // When the violation is proven only at a rational instant (the exact fallback), witness_time
+  // is its nearest binary64.
   std::optional<double> witness_time, witness_s;
   long nodes = 0;
+  bool exact_fallback = false;   // exact rational arithmetic was needed to decide
 };
 
 // The UAVs' constant speeds (finite, > 0, else std::invalid_argument).
@@ -85,7 +88,9 @@ struct SeparationSpeeds { double a = 1, b = 1; };
 
 // Two UAVs leaving together at constant speeds v_a, v_b: at time tau they are at
 // r_a(t_a(v_a tau)) and r_b(t_b(v_b tau)); the minimum is over tau in
-// [0, min(L_a / v_a, L_b / v_b)] (while both fly). The enclosure meets `tolerance` unless a
+// [0, min(L_a / v_a, L_b / v_b)] (while both fly). The decision is complete: where intervals
+// cannot separate the minimum from `required` (within rounding of it, or equal: a touch, which
+// counts as separated) it is decided in exact rational arithmetic. The enclosure meets `tolerance` unless a
 // node budget runs out (nearly uniform, sharply curved relative motion); it is valid either way.
 SeparationCertificate certify_separation(const PHQuintic<double>& a, const PHQuintic<double>& b,
                                          double required, double tolerance = 1e-9, SeparationSpeeds speeds = {});

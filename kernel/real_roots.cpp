@@ -34,20 +34,6 @@ Poly monic(Poly p) {
   return p;
 }
 
-Poly multiply(const Poly& p, const Poly& q) {
-  if (p.empty() || q.empty()) return {};
-  Poly r(p.size() + q.size() - 1, Rational(0));
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t j = 0; j < q.size(); ++j) r[i + j] += p[i] * q[j];
-  return r;
-}
-
-Poly subtract(Poly p, const Poly& q) {
-  if (p.size() < q.size()) p.resize(q.size(), Rational(0));
-  for (std::size_t i = 0; i < q.size(); ++i) p[i] -= q[i];
-  return trimmed(p);
-}
-
 std::vector<Poly> sturm_sequence(const Poly& p) {
   std::vector<Poly> s{p, derivative(p)};
   while (!s.back().empty()) {
@@ -71,6 +57,20 @@ int sign_changes(const std::vector<Poly>& seq, const Rational& t) {
 }
 
 }  // namespace
+
+Poly multiply(const Poly& p, const Poly& q) {
+  if (p.empty() || q.empty()) return {};
+  Poly r(p.size() + q.size() - 1, Rational(0));
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = 0; j < q.size(); ++j) r[i + j] += p[i] * q[j];
+  return r;
+}
+
+Poly subtract(Poly p, const Poly& q) {
+  if (p.size() < q.size()) p.resize(q.size(), Rational(0));
+  for (std::size_t i = 0; i < q.size(); ++i) p[i] -= q[i];
+  return trimmed(p);
+}
 
 Poly gcd(Poly a, Poly b) {
   a = trimmed(std::move(a));

@@ -16,6 +16,8 @@ using RationalPolynomial = std::vector<Rational>;
 
 RationalPolynomial trimmed(RationalPolynomial p);
 Rational evaluate(const RationalPolynomial& p, const Rational& t);
+RationalPolynomial multiply(const RationalPolynomial& p, const RationalPolynomial& q);
+RationalPolynomial subtract(RationalPolynomial p, const RationalPolynomial& q);
 
 // Product of the square-free factors of odd multiplicity: its real roots are exactly the
 // points where p changes sign.

@@ -6,9 +6,11 @@
 #include "certificates.h"
 #include "curve_piece.h"
 #include "measures.h"
+#include "separation_exact.h"
 
 #include <CGAL/FPU.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -331,8 +333,15 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
     return cert;
   }
   // The enclosure straddles the margin: refine the pieces below it until each clears it or a
-  // closer instant turns up. Separation met with exact equality stays undecided (no witness).
+  // closer instant turns up; pieces intervals cannot decide (the minimum within rounding of the
+  // margin, or on it) are decided exactly.
   double cleared = ub;  // the least lower bound of the pieces that cleared the margin
+  std::vector<Node> undecided;
+  // Below this width a piece's second-order slack is under the rounding of its bounds: halving
+  // it cannot separate a minimum that close to the margin (a touch: never), the exact fallback
+  // can. (Straight relative motion has no slack: pieces go exact after 2^20 halvings.)
+  const double rounding = kUlpsOfMagnitude * std::numeric_limits<double>::epsilon() * std::max(magnitude, required);
+  const double exact_width = std::min(std::sqrt(rounding / global_acceleration) / 8, std::ldexp(horizon, -20));
   for (long budget = kDecisionBudget; !settled.empty() && ub >= required;) {
     const Node n = settled.back();
     settled.pop_back();
@@ -341,20 +350,53 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
       continue;
     }
     const double mid = 0.5 * (n.s0 + n.s1);
-    if (budget-- <= 0 || !(mid > n.s0 && mid < n.s1)) return cert;
+    if (budget-- <= 0 || n.s1 - n.s0 <= exact_width || !(mid > n.s0 && mid < n.s1)) {
+      undecided.push_back(n);
+      continue;
+    }
     ++cert.nodes;
     evaluate(mid);
     for (const auto& [s0, s1] : {std::pair{n.s0, mid}, std::pair{mid, n.s1}})
       settled.push_back({std::max(n.lower, lower_of(s0, s1)), s0, s1});
+  }
+  bool decided = true;
+  std::optional<Rational> exact_violation;
+  if (ub >= required && !undecided.empty()) {
+    cert.exact_fallback = true;
+    ExactSeparation exact(a, b, required, speeds.a, speeds.b);
+    std::sort(undecided.begin(), undecided.end(), [](const Node& x, const Node& y) { return x.s0 < y.s0; });
+    for (std::size_t i = 0; i < undecided.size() && !exact_violation;) {
+      std::size_t j = i;  // adjacent pieces form one window
+      while (j + 1 < undecided.size() && undecided[j + 1].s0 <= undecided[j].s1) ++j;
+      const ExactSeparationVerdict v = exact.violation(undecided[i].s0, undecided[j].s1);
+      exact_violation = v.violation;
+      decided = decided && v.decided;
+      i = j + 1;
+    }
+  }
+  if (exact_violation) {
+    // Proven below the margin at a rational instant; the nearest binary64 time is the witness
+    // (it shows the violation unless that is narrower than rounding).
+    double tau;
+    {
+      CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+      tau = std::clamp(round_to_nearest(*exact_violation), 0.0, horizon);
+    }
+    evaluate(tau);
+    cert.upper = std::min(ub, required);  // the minimum is < required
+    cert.witness_time = ub < required ? ub_time : tau;
+    CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
+    cert.witness_s = speeds.a * *cert.witness_time;
+    return cert;
   }
   cert.upper = ub;
   if (ub < required) {
     cert.witness_time = ub_time;
     CGAL::Protect_FPU_rounding<true> nearest(CGAL_FE_TONEAREST);
     cert.witness_s = speeds.a * ub_time;
-  } else {
+  } else if (decided) {
     cert.certified = true;
-    cert.lower = std::max(cert.lower, cleared);
+    cert.lower = std::max(cert.lower, undecided.empty() ? cleared : std::min(cleared, required));
   }
   return cert;
 }

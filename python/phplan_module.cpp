@@ -263,7 +263,8 @@ PYBIND11_MODULE(_phplan, m) {
   bind_certificate<SeparationCertificate>(m, "SeparationCertificate")
       .def_readonly("required", &SeparationCertificate::required)
       .def_readonly("witness_time", &SeparationCertificate::witness_time, "time of the proven violation")
-      .def_readonly("witness_s", &SeparationCertificate::witness_s, "a's arc length at the proven violation");
+      .def_readonly("witness_s", &SeparationCertificate::witness_s, "a's arc length at the proven violation")
+      .def_readonly("exact_fallback", &SeparationCertificate::exact_fallback);
 
   const auto released = py::call_guard<py::gil_scoped_release>();
   m.def("certify_curvature", &certify_curvature, py::arg("curve"), py::arg("kappa_max"), py::arg("tolerance") = 1e-9,

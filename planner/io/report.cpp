@@ -79,8 +79,10 @@ J separation_json(const SeparationCertificate& c, const std::optional<std::pair<
   j["required"] = number<J>(c.required);
   if (pair) j["pair"] = J::array({pair->first, pair->second});
   j["certified"] = c.certified;
+  if (c.witness_time) j["witness_time"] = number<J>(*c.witness_time);
   if (c.witness_s) j["witness_s"] = number<J>(*c.witness_s);
   j["nodes"] = c.nodes;
+  j["exact_fallback"] = c.exact_fallback;
   return j;
 }
 
@@ -253,7 +255,7 @@ ClearanceCertificate parse_clearance(const json& j, const std::string& p, bool s
 SeparationCertificate parse_separation(const json& j, const std::string& p,
                                        std::optional<std::pair<std::string, std::string>>& pair_out) {
   object(j, p);
-  only_keys(j, p, {"lower", "upper", "required", "pair", "certified", "witness_s", "nodes"});
+  only_keys(j, p, {"lower", "upper", "required", "pair", "certified", "witness_time", "witness_s", "nodes", "exact_fallback"});
   SeparationCertificate c;
   c.lower = real(required(j, p, "lower"), member(p, "lower"));
   c.upper = real(required(j, p, "upper"), member(p, "upper"));
@@ -265,8 +267,10 @@ SeparationCertificate parse_separation(const json& j, const std::string& p,
       fail(pp, "expected [id, id]");
     pair_out = std::make_pair((*v)[0].get<std::string>(), (*v)[1].get<std::string>());
   }
+  if (const json* v = optional(j, "witness_time")) c.witness_time = real(*v, member(p, "witness_time"));
   if (const json* v = optional(j, "witness_s")) c.witness_s = real(*v, member(p, "witness_s"));
   if (const json* v = optional(j, "nodes")) c.nodes = integer(*v, member(p, "nodes"));
+  if (const json* v = optional(j, "exact_fallback")) c.exact_fallback = boolean(*v, member(p, "exact_fallback"));
   return c;
 }
 

@@ -329,3 +329,52 @@ TEST(SeparationCertificate, TranslatedCopiesAreExact) {
   EXPECT_GT(*refuted.witness_time, first_length);
   EXPECT_LT(*refuted.witness_time, first_length + exact_arc_length(second));
 }
+
+// A touch at exactly the required distance counts as separated; intervals cannot show it (the
+// distance has a double root there), the exact fallback does.
+// `dip` (the U of y' = 2t - 1 through (0, 1)) is lowest at t = 1/2: (11/24, 3/4), heading +x;
+// its mirror image in the x axis flies 2 y(t) >= 3/2 from it at equal times, 3/2 at t = 1/2.
+const PHQuintic<double> kDip({0, 1}, {1, -0.5}, {1, 0}, {1, 0.5});
+
+TEST(SeparationCertificate, MirroredTouchIsDecidedExactly) {
+  const PHQuintic<double> mirror({0, -1}, {1, 0.5}, {1, 0}, {1, -0.5});
+  const SeparationCertificate touch = certify_separation(kDip, mirror, 1.5);
+  EXPECT_TRUE(touch.certified);
+  EXPECT_TRUE(touch.exact_fallback);
+  EXPECT_LE(touch.lower, 1.5);
+  EXPECT_GE(touch.upper, 1.5);
+  const SeparationCertificate closer = certify_separation(kDip, mirror, std::nextafter(1.5, 2.0));
+  EXPECT_FALSE(closer.certified);
+  ASSERT_TRUE(closer.witness_time);
+  EXPECT_NEAR(*closer.witness_time, 13.0 / 24, 1e-6);  // s(1/2) = 1/2 + 1/24
+  EXPECT_LE(closer.upper, std::nextafter(1.5, 2.0));
+  EXPECT_TRUE(certify_separation(kDip, mirror, std::nextafter(1.5, 1.0)).certified);
+}
+
+// Unequal speeds and unequal parametrisations: a flies y = 0 at speed 11, kDip at speed 13;
+// at tau = 1/24 a is at (11/24, 0), right below kDip's lowest point, both heading +x: the
+// distance (x_a - x_b)^2 + y_b^2 >= (3/4)^2 touches 3/4 there. Decided on the resultant.
+TEST(SeparationCertificate, TouchAtUnequalSpeedsIsDecidedExactly) {
+  const PHQuintic<double> line({0, 0}, {1, 0}, {1, 0}, {1, 0});
+  const SeparationSpeeds speeds{11, 13};
+  const SeparationCertificate touch = certify_separation(line, kDip, 0.75, 1e-9, speeds);
+  EXPECT_TRUE(touch.certified);
+  EXPECT_TRUE(touch.exact_fallback);
+  EXPECT_LE(touch.lower, 0.75);
+  EXPECT_GE(touch.upper, 0.75);
+  const SeparationCertificate closer = certify_separation(line, kDip, std::nextafter(0.75, 1.0), 1e-9, speeds);
+  EXPECT_FALSE(closer.certified);
+  ASSERT_TRUE(closer.witness_time);
+  EXPECT_NEAR(*closer.witness_time, 1.0 / 24, 1e-6);
+  EXPECT_EQ(*closer.witness_s, 11 * *closer.witness_time);
+  // Chains: a flies a lead-in of length 1/4 first; the touch is on its second segment.
+  const std::vector<PHQuintic<double>> chain{PHQuintic<double>({0, 0}, {0.5, 0}, {0.5, 0}, {0.5, 0}),
+                                             PHQuintic<double>({0.25, 0}, {1, 0}, {1, 0}, {1, 0})};
+  const std::vector<PHQuintic<double>> dip{kDip};
+  EXPECT_TRUE(certify_separation(std::span(chain), std::span(dip), 0.75, 1e-9, speeds).certified);
+  const SeparationCertificate chain_closer =
+      certify_separation(std::span(chain), std::span(dip), std::nextafter(0.75, 1.0), 1e-9, speeds);
+  EXPECT_FALSE(chain_closer.certified);
+  ASSERT_TRUE(chain_closer.witness_time);
+  EXPECT_NEAR(*chain_closer.witness_time, 1.0 / 24, 1e-6);
+}

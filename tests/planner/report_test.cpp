@@ -89,8 +89,10 @@ PlanReport make_report() {
   s.lower = 1.9;
   s.upper = 1.9000000000000001;
   s.required = 1.0;
+  s.witness_time = 6.25;  // at speed 2
   s.witness_s = 12.5;
   s.nodes = 99;
+  s.exact_fallback = true;
   r.separation = s;
   r.separation_pair = {"UAV1", "UAV2"};
   r.stages.push_back({"initial", {make_uav("UAV1", 0.2, 0.3, 0.4)}});
@@ -145,8 +147,10 @@ void expect_same_report(const PlanReport& a, const PlanReport& b) {
     EXPECT_SAME_DOUBLE(a.separation->upper, b.separation->upper);
     EXPECT_SAME_DOUBLE(a.separation->required, b.separation->required);
     EXPECT_EQ(a.separation->certified, b.separation->certified);
+    EXPECT_EQ(a.separation->witness_time, b.separation->witness_time);
     EXPECT_EQ(a.separation->witness_s, b.separation->witness_s);
     EXPECT_EQ(a.separation->nodes, b.separation->nodes);
+    EXPECT_EQ(a.separation->exact_fallback, b.separation->exact_fallback);
   }
   EXPECT_EQ(a.separation_pair, b.separation_pair);
   ASSERT_EQ(a.stages.size(), b.stages.size());
@@ -228,6 +232,8 @@ TEST(Report, SpecShape) {
   EXPECT_EQ(u["clearance"]["nearest_zone"], "Z1");
   EXPECT_EQ(j["separation"]["pair"], json::array({"UAV1", "UAV2"}));
   EXPECT_EQ(j["separation"]["witness_s"], 12.5);
+  EXPECT_EQ(j["separation"]["witness_time"], 6.25);
+  EXPECT_EQ(j["separation"]["exact_fallback"], true);
   EXPECT_EQ(j["stages"][0]["name"], "initial");
   EXPECT_EQ(j["stages"][0]["uavs"][0]["id"], "UAV1");
 

@@ -1,0 +1,322 @@
+// Exact separation on a window of time (docs/math.md, "Separation decided exactly").
+//
+// On segment k of a and j of b, flown at once, the instants are the points of the curve
+// h(t_a, t_b) = v_b (s_a(t_a) + S_a) - v_a (s_b(t_b) + S_b) = 0 in [0, 1]^2, and separation is
+// f = |r_a(t_a) - r_b(t_b)|^2 - d^2 >= 0 there. s_b is strictly increasing on the whole real
+// line (s_b' = sigma_b = |w_b|^2 >= 0, zero only at isolated points), so for each t_a the
+// polynomial h(t_a, .) has one real root t_b = phi(t_a), of odd multiplicity m, the others in
+// conjugate pairs. Hence the norm
+//   R(t_a) = prod over the roots beta of h(t_a, .) of f(t_a, beta) = G(t_a)^m K(t_a),
+// with G(t_a) = f(t_a, phi(t_a)) the separation along the flight and K = prod |f(t_a, beta)|^2
+// over one root of each conjugate pair, K >= 0. R is a polynomial (the resultant of h and f in
+// t_b, divided by a positive constant), R < 0 exactly where G < 0 wherever R is not
+// identically zero, and G >= 0 on an interval iff R >= 0 there (K vanishes only at isolated
+// points). R(x) is det f(x, C(x)), C(x) the companion matrix of h(x, .), evaluated at
+// deg R + 1 rational points and interpolated exactly; its sign on the window is decided by its
+// exact Bernstein coefficients, else by exact root isolation (real_roots.h). The roles of a and
+// b can be swapped: a window is parametrised by the segment whose parameter is rational at the
+// window's ends.
+#include "separation_exact.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <tuple>
+
+namespace phplan {
+namespace {
+
+using Poly = RationalPolynomial;
+using Matrix = std::vector<std::vector<Rational>>;
+
+Poly power_basis(const Bernstein<Rational>& b) { return trimmed(b.to_power()); }
+
+Poly add(Poly p, const Poly& q) {
+  if (p.size() < q.size()) p.resize(q.size(), Rational(0));
+  for (std::size_t i = 0; i < q.size(); ++i) p[i] += q[i];
+  return trimmed(std::move(p));
+}
+
+Poly scaled(Poly p, const Rational& c) {
+  for (Rational& v : p) v *= c;
+  return trimmed(std::move(p));
+}
+
+Matrix identity(std::size_t n, const Rational& diagonal) {
+  Matrix m(n, std::vector<Rational>(n, Rational(0)));
+  for (std::size_t i = 0; i < n; ++i) m[i][i] = diagonal;
+  return m;
+}
+
+Matrix product(const Matrix& p, const Matrix& q) {
+  const std::size_t n = p.size();
+  Matrix r(n, std::vector<Rational>(n, Rational(0)));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < n; ++k)
+      if (p[i][k] != 0)
+        for (std::size_t j = 0; j < n; ++j) r[i][j] += p[i][k] * q[k][j];
+  return r;
+}
+
+// p(C) by Horner's rule.
+Matrix evaluate_at(const Poly& p, const Matrix& c) {
+  if (p.empty()) return identity(c.size(), Rational(0));
+  Matrix r = identity(c.size(), p.empty() ? Rational(0) : p.back());
+  for (std::size_t k = p.size() - 1; k-- > 0;) {
+    r = product(r, c);
+    for (std::size_t i = 0; i < c.size(); ++i) r[i][i] += p[k];
+  }
+  return r;
+}
+
+Rational determinant(Matrix m) {
+  const std::size_t n = m.size();
+  Rational det(1);
+  for (std::size_t col = 0; col < n; ++col) {
+    std::size_t pivot = col;
+    while (pivot < n && m[pivot][col] == 0) ++pivot;
+    if (pivot == n) return Rational(0);
+    if (pivot != col) { std::swap(m[pivot], m[col]); det = -det; }
+    det *= m[col][col];
+    for (std::size_t row = col + 1; row < n; ++row) {
+      if (m[row][col] == 0) continue;
+      const Rational factor = m[row][col] / m[col][col];
+      for (std::size_t j = col; j < n; ++j) m[row][j] -= factor * m[col][j];
+    }
+  }
+  return det;
+}
+
+// The polynomial of degree <= values.size() - 1 through (i / D, values[i]), D = values.size() - 1,
+// in the power basis of u: Newton's forward differences in v = D u (falling factorials).
+Poly interpolate_on_unit_grid(std::vector<Rational> values) {
+  const std::size_t degree = values.size() - 1;
+  // values[k] becomes the k-th forward difference at 0.
+  for (std::size_t k = 1; k <= degree; ++k)
+    for (std::size_t i = degree; i >= k; --i) values[i] -= values[i - 1];
+  // sum_k diff_k / k! * v (v - 1) ... (v - k + 1), accumulated by Horner's rule in v.
+  Poly in_v;
+  Rational factorial(1);
+  std::vector<Rational> terms(degree + 1);
+  for (std::size_t k = 0; k <= degree; ++k) {
+    if (k > 0) factorial *= static_cast<long>(k);
+    terms[k] = values[k] / factorial;
+  }
+  for (std::size_t k = degree + 1; k-- > 0;) {
+    // in_v = in_v * (v - k) + terms[k]
+    Poly next(in_v.size() + 1, Rational(0));
+    for (std::size_t i = 0; i < in_v.size(); ++i) {
+      next[i + 1] += in_v[i];
+      next[i] -= Rational(static_cast<long>(k)) * in_v[i];
+    }
+    next[0] += terms[k];
+    in_v = std::move(next);
+  }
+  Rational power(1);
+  for (Rational& c : in_v) {
+    c *= power;
+    power *= static_cast<long>(degree);
+  }
+  return trimmed(std::move(in_v));
+}
+
+// Decides p >= 0 on [0, 1] exactly; nullopt if it holds, else a point where p < 0. First by
+// Bernstein subdivision in integers (the coefficients scaled by a positive integer, halving by
+// additions only: rational arithmetic would pay a gcd per operation), which decides every
+// case but a zero of even multiplicity (a touch); that one by exact root isolation.
+std::optional<Rational> negative_point_on_unit_interval(const Poly& p) {
+  if (p.empty()) return std::nullopt;
+  const unsigned long n = p.size() - 1;
+  mpz_class denominators(1), binomials(1);
+  for (const Rational& c : p) mpz_lcm(denominators.get_mpz_t(), denominators.get_mpz_t(), c.get_den_mpz_t());
+  std::vector<mpz_class> power(n + 1), binomial_n(n + 1);
+  for (unsigned long k = 0; k <= n; ++k) {
+    power[k] = p[k].get_num() * (denominators / p[k].get_den());
+    mpz_bin_uiui(binomial_n[k].get_mpz_t(), n, k);
+    mpz_lcm(binomials.get_mpz_t(), binomials.get_mpz_t(), binomial_n[k].get_mpz_t());
+  }
+  // b_i = sum_k C(i, k) / C(n, k) a_k, times lcm_k C(n, k).
+  std::vector<mpz_class> bernstein(n + 1, mpz_class(0));
+  for (unsigned long i = 0; i <= n; ++i) {
+    mpz_class c(1);  // C(i, k)
+    for (unsigned long k = 0; k <= i; ++k) {
+      bernstein[i] += c * (binomials / binomial_n[k]) * power[k];
+      c = c * mpz_class(i - k) / mpz_class(k + 1);
+    }
+  }
+  struct Piece { std::vector<mpz_class> b; mpz_class index; unsigned depth; };  // [index, index + 1] / 2^depth
+  std::vector<Piece> stack{{std::move(bernstein), mpz_class(0), 0}};
+  constexpr unsigned kMaxDepth = 48;
+  constexpr int kMaxPieces = 4096;
+  const auto at = [](const mpz_class& index, unsigned depth) {
+    Rational u(index);
+    mpq_div_2exp(u.get_mpq_t(), u.get_mpq_t(), depth);
+    return u;
+  };
+  bool exhausted = false;
+  for (int pieces = 0; !stack.empty();) {
+    Piece piece = std::move(stack.back());
+    stack.pop_back();
+    if (sgn(piece.b.front()) < 0) return at(piece.index, piece.depth);
+    if (sgn(piece.b.back()) < 0) return at(piece.index + 1, piece.depth);
+    if (std::all_of(piece.b.begin(), piece.b.end(), [](const mpz_class& c) { return sgn(c) >= 0; })) continue;
+    if (piece.depth >= kMaxDepth || ++pieces > kMaxPieces) { exhausted = true; break; }
+    // de Casteljau at 1/2: the r-th row's sums are 2^r times its values; both halves are scaled
+    // by 2^n.
+    std::vector<mpz_class> row = piece.b, left(n + 1), right(n + 1);
+    left[0] = row[0] << n;
+    right[n] = row[n] << n;
+    for (unsigned long r = 1; r <= n; ++r) {
+      for (unsigned long i = 0; i + r <= n; ++i) row[i] += row[i + 1];
+      left[r] = row[0] << (n - r);
+      right[n - r] = row[n - r] << (n - r);
+    }
+    stack.push_back({std::move(right), 2 * piece.index + 1, piece.depth + 1});
+    stack.push_back({std::move(left), 2 * piece.index, piece.depth + 1});
+  }
+  if (!exhausted) return std::nullopt;
+  return find_negative_point(p, Rational(0), Rational(1));
+}
+
+// A parameter t in [0, 1] of the segment whose arc length lies in [lo, hi] (lo < hi, both in
+// [s(0), s(1)]): bisection on dyadic rationals, so the result stays short.
+Rational parameter_with_length_in(const Poly& s, const Rational& lo, const Rational& hi) {
+  Rational t0(0), t1(1);
+  for (;;) {
+    const Rational mid = (t0 + t1) / 2;
+    const Rational v = evaluate(s, mid);
+    if (v < lo) t0 = mid;
+    else if (v > hi) t1 = mid;
+    else return mid;
+  }
+}
+
+}  // namespace
+
+ExactSeparation::ExactSeparation(std::span<const PHQuintic<double>> a, std::span<const PHQuintic<double>> b,
+                                 double required, double va, double vb)
+    : required2_(Rational(required) * Rational(required)) {
+  for (auto [path, speed, flight] : {std::tuple{a, va, &a_}, std::tuple{b, vb, &b_}}) {
+    flight->speed = Rational(speed);
+    Rational offset(0);
+    for (const auto& c : path) {
+      const PHQuintic<Rational> exact = c.convert<Rational>();
+      const auto xy = exact.coordinates();
+      Segment seg{power_basis(xy[0]), power_basis(xy[1]), power_basis(exact.arc_length_polynomial()),
+                  offset / flight->speed, Rational(0), offset};
+      offset += exact.arc_length();
+      seg.end = offset / flight->speed;
+      flight->segments.push_back(std::move(seg));
+    }
+  }
+}
+
+ExactSeparationVerdict ExactSeparation::violation(double tau0, double tau1) {
+  const Rational horizon = std::min(a_.segments.back().end, b_.segments.back().end);
+  const Rational w0 = std::max(Rational(tau0), Rational(0)), w1 = std::min(Rational(tau1), horizon);
+  ExactSeparationVerdict verdict;
+  for (std::size_t ka = 0; ka < a_.segments.size(); ++ka)
+    for (std::size_t kb = 0; kb < b_.segments.size(); ++kb) {
+      const Segment& sa = a_.segments[ka];
+      const Segment& sb = b_.segments[kb];
+      const Rational p0 = std::max({w0, sa.start, sb.start}), p1 = std::min({w1, sa.end, sb.end});
+      if (!(p0 < p1)) continue;  // an instant shared with a neighbouring pair is decided there
+      const ExactSeparationVerdict v = pair_violation(ka, kb, p0, p1);
+      if (v.violation) return v;
+      verdict.decided = verdict.decided && v.decided;
+    }
+  return verdict;
+}
+
+ExactSeparationVerdict ExactSeparation::pair_violation(std::size_t ka, std::size_t kb, const Rational& w0,
+                                                       const Rational& w1) {
+  const Segment& sa = a_.segments[ka];
+  const Segment& sb = b_.segments[kb];
+  // v_b (s_a(t) + S_a) == v_a (s_b(t) + S_b) identically: both at the same parameter always.
+  Poly along_a = sa.s, along_b = sb.s;
+  if (along_a.empty()) along_a.push_back(Rational(0));
+  if (along_b.empty()) along_b.push_back(Rational(0));
+  along_a[0] += sa.offset;
+  along_b[0] += sb.offset;
+  if (scaled(along_a, b_.speed) == scaled(along_b, a_.speed)) {
+    const auto key = std::pair{ka, kb};
+    auto it = same_parameter_.find(key);
+    if (it == same_parameter_.end()) it = same_parameter_.emplace(key, same_parameter_violation(ka, kb)).first;
+    return {true, it->second};
+  }
+  // A window end is rational in a segment's parameter if it is inside the pair's common time
+  // (any nearby rational parameter will do) or that segment's own end.
+  const Rational e0 = std::max(sa.start, sb.start), e1 = std::min(sa.end, sb.end);
+  const auto fits = [&](const Segment& s) {
+    return (w0 > e0 || e0 == s.start) && (w1 < e1 || e1 == s.end);
+  };
+  if (fits(sa)) return eliminated_violation(true, ka, kb, w0, w1);
+  if (fits(sb)) return eliminated_violation(false, ka, kb, w0, w1);
+  const Rational mid = (w0 + w1) / 2;
+  const ExactSeparationVerdict first = pair_violation(ka, kb, w0, mid);
+  if (first.violation) return first;
+  const ExactSeparationVerdict second = pair_violation(ka, kb, mid, w1);
+  if (second.violation) return second;
+  return {first.decided && second.decided, std::nullopt};
+}
+
+std::optional<Rational> ExactSeparation::same_parameter_violation(std::size_t ka, std::size_t kb) {
+  const Segment& sa = a_.segments[ka];
+  const Segment& sb = b_.segments[kb];
+  const Poly dx = subtract(sa.x, sb.x), dy = subtract(sa.y, sb.y);
+  const Poly f = subtract(add(multiply(dx, dx), multiply(dy, dy)), Poly{required2_});
+  const auto t = negative_point_on_unit_interval(f);
+  if (!t) return std::nullopt;
+  return (evaluate(sa.s, *t) + sa.offset) / a_.speed;
+}
+
+ExactSeparationVerdict ExactSeparation::eliminated_violation(bool along_a, std::size_t ka, std::size_t kb,
+                                                             const Rational& w0, const Rational& w1) {
+  const Segment& p = along_a ? a_.segments[ka] : b_.segments[kb];
+  const Segment& q = along_a ? b_.segments[kb] : a_.segments[ka];
+  const Rational& vp = along_a ? a_.speed : b_.speed;
+  const Rational& vq = along_a ? b_.speed : a_.speed;
+  const Rational e0 = std::max(p.start, q.start), e1 = std::min(p.end, q.end);
+  // The window's parameter range [x0, x1] on p: it covers the window and stays in the common
+  // time [e0, e1] (a slack of a quarter of the window's length on each side).
+  const Rational slack = (w1 - w0) * vp / 4;
+  const auto length_at = [&](const Rational& tau) { return Rational(tau * vp - p.offset); };
+  const Rational x0 = w0 == e0 && e0 == p.start
+                          ? Rational(0)
+                          : parameter_with_length_in(p.s, std::max(length_at(e0), Rational(length_at(w0) - slack)), length_at(w0));
+  const Rational x1 = w1 == e1 && e1 == p.end
+                          ? Rational(1)
+                          : parameter_with_length_in(p.s, length_at(w1), std::min(length_at(e1), Rational(length_at(w1) + slack)));
+  const std::size_t np = p.s.size() - 1, nq = q.s.size() - 1;
+  const std::size_t degree = 4 * np * nq;
+  // The companion matrix of the monic s_q(beta) - c(x), c(x) = (v_q / v_p)(s_p(x) + S_p) - S_q.
+  Matrix companion(nq, std::vector<Rational>(nq, Rational(0)));
+  for (std::size_t i = 1; i < nq; ++i) companion[i][i - 1] = 1;
+  for (std::size_t i = 1; i < nq; ++i) companion[i][nq - 1] = -q.s[i] / q.s[nq];
+  std::vector<Rational> values;
+  values.reserve(degree + 1);
+  for (std::size_t i = 0; i <= degree; ++i) {
+    const Rational x = x0 + (x1 - x0) * Rational(static_cast<long>(i), static_cast<long>(degree));
+    const Rational c = vq / vp * (evaluate(p.s, x) + p.offset) - q.offset;
+    companion[0][nq - 1] = -(q.s[0] - c) / q.s[nq];
+    const Matrix xq = evaluate_at(q.x, companion), yq = evaluate_at(q.y, companion);
+    Matrix dx = identity(nq, evaluate(p.x, x)), dy = identity(nq, evaluate(p.y, x));
+    for (std::size_t r = 0; r < nq; ++r)
+      for (std::size_t s = 0; s < nq; ++s) { dx[r][s] -= xq[r][s]; dy[r][s] -= yq[r][s]; }
+    Matrix f = product(dx, dx);
+    const Matrix dy2 = product(dy, dy);
+    for (std::size_t r = 0; r < nq; ++r) {
+      for (std::size_t s = 0; s < nq; ++s) f[r][s] += dy2[r][s];
+      f[r][r] -= required2_;
+    }
+    values.push_back(determinant(std::move(f)));
+  }
+  const Poly norm = interpolate_on_unit_grid(std::move(values));  // R(x0 + (x1 - x0) u)
+  // R vanishing identically: h and f share a component (not equal parameters, tested above).
+  if (norm.empty()) return {false, std::nullopt};
+  const auto u = negative_point_on_unit_interval(norm);
+  if (!u) return {true, std::nullopt};
+  const Rational x = x0 + (x1 - x0) * *u;
+  return {true, (evaluate(p.s, x) + p.offset) / vp};
+}
+
+}  // namespace phplan
