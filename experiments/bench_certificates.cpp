@@ -1,6 +1,7 @@
 // Certified checks against N-sample floating checks of the same curves, in one run, and the
 // false-safe rate of sampling on curves built to violate by a small amount.
 #include "certificates.h"
+#include "cpu_time.h"
 #include "hermite.h"
 
 #include <benchmark/benchmark.h>
@@ -128,5 +129,72 @@ void BM_FalseSafeRate(benchmark::State& state) {
 BENCHMARK(BM_FalseSafeRate)->ArgsProduct({{100, 1000, 10000}, {4, 6}})->Iterations(1);
 
 }  // namespace
+
+// Separation's exact fallback against the interval-only path, on the same pairs in one run:
+// each pair is decided once with the requirement on its minimum (a touch: only the exact
+// fallback can decide it) and once 1e-6 below it (intervals decide). Families (the argument):
+// 0, mirrored copies touching (one parameter: f(t, t), degree 10); 1, a straight flight passing
+// under a dip at unequal speeds, touching (the resultant route, degree 20); 2, random pairs
+// asked the midpoint of their 1e-12 enclosure (the resultant route, degree <= 100; the
+// fallback runs where intervals cannot decide, about a third of them).
+struct SeparationCase {
+  PHQuintic<double> a, b;
+  double on_minimum, below;
+  SeparationSpeeds speeds;
+};
+
+std::vector<SeparationCase> separation_cases(int family) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto dyadic = [&](double lo, double hi) { return std::ldexp(std::round(std::ldexp(lo + (hi - lo) * u(rng), 5)), -5); };
+  std::vector<SeparationCase> out;
+  for (int i = 0; i < 16; ++i) {
+    const double c = dyadic(0.5, 1.25), q = dyadic(0.1, 0.75), x0 = dyadic(-2, 2), y0 = dyadic(-2, 2);
+    const PHQuintic<double> dip({x0, y0}, {c, -q}, {c, 0}, {c, q});  // least y = y0 - c q / 2 at t = 1/2
+    const double lowest = y0 - c * q / 2, d = dyadic(0.25, 1);
+    if (family == 0) {
+      const PHQuintic<double> mirror({x0, 2 * lowest - y0 - d}, {c, q}, {c, 0}, {c, -q});
+      out.push_back({dip, mirror, d, d - 1e-6, {1, 1}});
+    } else if (family == 1) {
+      // The line at speed 2 from x_b(1/2) - 2 s_b(1/2) = x0 - c^2 / 2 - q^2 / 2 meets x_b(1/2) at tau = s_b(1/2).
+      const PHQuintic<double> line({x0 - c * c / 2 - q * q / 2, lowest - d}, {2, 0}, {2, 0}, {2, 0});
+      out.push_back({line, dip, d, d - 1e-6, {2, 1}});
+    } else {
+      std::uniform_real_distribution<double> w(-2, 2);
+      const PHQuintic<double> a({w(rng), w(rng)}, {w(rng), w(rng)}, {w(rng), w(rng)}, {w(rng), w(rng)});
+      const PHQuintic<double> b({a.start().re + 0.75 * w(rng), a.start().im + 0.75 * w(rng)}, {w(rng), w(rng)},
+                                {w(rng), w(rng)}, {w(rng), w(rng)});
+      const SeparationCertificate e = certify_separation(a, b, 0, 1e-12);
+      if (e.lower < 1e-3) continue;
+      out.push_back({a, b, 0.5 * (e.lower + e.upper), e.lower - 1e-6, {1, 1}});
+    }
+  }
+  return out;
+}
+
+void BM_SeparationExactFallback(benchmark::State& state) {
+  const auto cases = separation_cases(static_cast<int>(state.range(0)));
+  double fallback = 0, intervals = 0;
+  long exact = 0, pairs = 0;
+  for (auto _ : state) {
+    for (const SeparationCase& c : cases) {
+      const double t0 = bench::cpu_seconds();
+      const SeparationCertificate near = certify_separation(c.a, c.b, c.on_minimum, 1e-9, c.speeds);
+      const double t1 = bench::cpu_seconds();
+      const SeparationCertificate clear = certify_separation(c.a, c.b, c.below, 1e-9, c.speeds);
+      const double t2 = bench::cpu_seconds();
+      if (!(near.certified || near.witness_time) || !clear.certified) state.SkipWithError("a case is undecided or not separated");
+      fallback += t1 - t0;
+      intervals += t2 - t1;
+      exact += near.exact_fallback;
+      ++pairs;
+    }
+  }
+  state.counters["near_ms_per_pair"] = 1e3 * fallback / pairs;
+  state.counters["interval_ms_per_pair"] = 1e3 * intervals / pairs;
+  state.counters["ratio"] = fallback / intervals;
+  state.counters["exact_share"] = double(exact) / pairs;
+}
+BENCHMARK(BM_SeparationExactFallback)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

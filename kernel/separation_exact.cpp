@@ -26,7 +26,6 @@ namespace phplan {
 namespace {
 
 using Poly = RationalPolynomial;
-using Matrix = std::vector<std::vector<Rational>>;
 
 Poly power_basis(const Bernstein<Rational>& b) { return trimmed(b.to_power()); }
 
@@ -41,82 +40,107 @@ Poly scaled(Poly p, const Rational& c) {
   return trimmed(std::move(p));
 }
 
-Matrix identity(std::size_t n, const Rational& diagonal) {
-  Matrix m(n, std::vector<Rational>(n, Rational(0)));
+// Integer matrices: rational arithmetic would pay a gcd per operation; the values are
+// carried with an explicit positive denominator instead.
+using Matrix = std::vector<std::vector<mpz_class>>;
+
+Matrix scalar_matrix(std::size_t n, const mpz_class& diagonal) {
+  Matrix m(n, std::vector<mpz_class>(n, mpz_class(0)));
   for (std::size_t i = 0; i < n; ++i) m[i][i] = diagonal;
   return m;
 }
 
 Matrix product(const Matrix& p, const Matrix& q) {
   const std::size_t n = p.size();
-  Matrix r(n, std::vector<Rational>(n, Rational(0)));
+  Matrix r(n, std::vector<mpz_class>(n, mpz_class(0)));
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < n; ++k)
-      if (p[i][k] != 0)
+      if (sgn(p[i][k]) != 0)
         for (std::size_t j = 0; j < n; ++j) r[i][j] += p[i][k] * q[k][j];
   return r;
 }
 
-// p(C) by Horner's rule.
-Matrix evaluate_at(const Poly& p, const Matrix& c) {
-  if (p.empty()) return identity(c.size(), Rational(0));
-  Matrix r = identity(c.size(), p.empty() ? Rational(0) : p.back());
-  for (std::size_t k = p.size() - 1; k-- > 0;) {
-    r = product(r, c);
-    for (std::size_t i = 0; i < c.size(); ++i) r[i][i] += p[k];
+// M C for the companion matrix C = (delta on the subdiagonal, `last` as its last column).
+Matrix times_companion(const Matrix& m, const mpz_class& delta, const std::vector<mpz_class>& last) {
+  const std::size_t n = m.size();
+  Matrix r(n, std::vector<mpz_class>(n, mpz_class(0)));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j + 1 < n; ++j) r[i][j] = m[i][j + 1] * delta;
+    for (std::size_t l = 0; l < n; ++l) r[i][n - 1] += m[i][l] * last[l];
   }
   return r;
 }
 
-Rational determinant(Matrix m) {
-  const std::size_t n = m.size();
-  Rational det(1);
-  for (std::size_t col = 0; col < n; ++col) {
-    std::size_t pivot = col;
-    while (pivot < n && m[pivot][col] == 0) ++pivot;
-    if (pivot == n) return Rational(0);
-    if (pivot != col) { std::swap(m[pivot], m[col]); det = -det; }
-    det *= m[col][col];
-    for (std::size_t row = col + 1; row < n; ++row) {
-      if (m[row][col] == 0) continue;
-      const Rational factor = m[row][col] / m[col][col];
-      for (std::size_t j = col; j < n; ++j) m[row][j] -= factor * m[col][j];
-    }
+// delta^deg p(C / delta) for integer coefficients p (lowest first, non-empty), by Horner.
+Matrix scaled_polynomial_at(const std::vector<mpz_class>& p, const mpz_class& delta, const std::vector<mpz_class>& last) {
+  const std::size_t n = last.size();
+  Matrix r = scalar_matrix(n, p.back());
+  mpz_class power(1);
+  for (std::size_t k = p.size() - 1; k-- > 0;) {
+    r = times_companion(r, delta, last);
+    power *= delta;
+    for (std::size_t i = 0; i < n; ++i) r[i][i] += p[k] * power;
   }
-  return det;
+  return r;
 }
 
-// The polynomial of degree <= values.size() - 1 through (i / D, values[i]), D = values.size() - 1,
-// in the power basis of u: Newton's forward differences in v = D u (falling factorials).
-Poly interpolate_on_unit_grid(std::vector<Rational> values) {
-  const std::size_t degree = values.size() - 1;
-  // values[k] becomes the k-th forward difference at 0.
-  for (std::size_t k = 1; k <= degree; ++k)
-    for (std::size_t i = degree; i >= k; --i) values[i] -= values[i - 1];
-  // sum_k diff_k / k! * v (v - 1) ... (v - k + 1), accumulated by Horner's rule in v.
-  Poly in_v;
-  Rational factorial(1);
-  std::vector<Rational> terms(degree + 1);
-  for (std::size_t k = 0; k <= degree; ++k) {
-    if (k > 0) factorial *= static_cast<long>(k);
-    terms[k] = values[k] / factorial;
+// Bareiss' fraction-free elimination: every division is exact.
+mpz_class determinant(Matrix m) {
+  const std::size_t n = m.size();
+  int sign = 1;
+  mpz_class previous(1);
+  for (std::size_t k = 0; k < n; ++k) {
+    std::size_t pivot = k;
+    while (pivot < n && sgn(m[pivot][k]) == 0) ++pivot;
+    if (pivot == n) return mpz_class(0);
+    if (pivot != k) { std::swap(m[pivot], m[k]); sign = -sign; }
+    for (std::size_t i = k + 1; i < n; ++i) {
+      for (std::size_t j = k + 1; j < n; ++j) {
+        m[i][j] = m[i][j] * m[k][k] - m[i][k] * m[k][j];
+        mpz_divexact(m[i][j].get_mpz_t(), m[i][j].get_mpz_t(), previous.get_mpz_t());
+      }
+    }
+    previous = m[k][k];
   }
+  return sign * m[n - 1][n - 1];
+}
+
+// A rational polynomial as lcm(denominators) times itself: integer coefficients.
+std::vector<mpz_class> integer_multiple(const Poly& p, mpz_class& scale) {
+  scale = 1;
+  for (const Rational& c : p) mpz_lcm(scale.get_mpz_t(), scale.get_mpz_t(), c.get_den_mpz_t());
+  std::vector<mpz_class> out;
+  for (const Rational& c : p) out.push_back(c.get_num() * (scale / c.get_den()));
+  return out;
+}
+
+// A positive multiple of the polynomial of degree <= D through (i / D, values[i]), in the power basis of u: Newton's forward
+// differences in v = D u (falling factorials), all in integers.
+Poly interpolate_on_unit_grid(std::vector<mpz_class> diff) {
+  const std::size_t degree = diff.size() - 1;
+  for (std::size_t k = 1; k <= degree; ++k)
+    for (std::size_t i = degree; i >= k; --i) diff[i] -= diff[i - 1];
+  // D! sum_k diff_k / k! * v (v - 1) ... (v - k + 1), by Horner's rule in v.
+  std::vector<mpz_class> weight(degree + 1);  // D! / k!
+  weight[degree] = 1;
+  for (std::size_t k = degree; k-- > 0;) weight[k] = weight[k + 1] * static_cast<unsigned long>(k + 1);
+  std::vector<mpz_class> in_v;
   for (std::size_t k = degree + 1; k-- > 0;) {
-    // in_v = in_v * (v - k) + terms[k]
-    Poly next(in_v.size() + 1, Rational(0));
+    std::vector<mpz_class> next(in_v.size() + 1, mpz_class(0));
     for (std::size_t i = 0; i < in_v.size(); ++i) {
       next[i + 1] += in_v[i];
-      next[i] -= Rational(static_cast<long>(k)) * in_v[i];
+      next[i] -= in_v[i] * static_cast<unsigned long>(k);
     }
-    next[0] += terms[k];
+    next[0] += diff[k] * weight[k];
     in_v = std::move(next);
   }
-  Rational power(1);
-  for (Rational& c : in_v) {
-    c *= power;
-    power *= static_cast<long>(degree);
+  Poly out;
+  mpz_class power(1);
+  for (const mpz_class& c : in_v) {
+    out.push_back(Rational(c * power));
+    power *= static_cast<unsigned long>(degree);
   }
-  return trimmed(std::move(in_v));
+  return trimmed(std::move(out));
 }
 
 // Decides p >= 0 on [0, 1] exactly; nullopt if it holds, else a point where p < 0. First by
@@ -288,29 +312,61 @@ ExactSeparationVerdict ExactSeparation::eliminated_violation(bool along_a, std::
                           : parameter_with_length_in(p.s, length_at(w1), std::min(length_at(e1), Rational(length_at(w1) + slack)));
   const std::size_t np = p.s.size() - 1, nq = q.s.size() - 1;
   const std::size_t degree = 4 * np * nq;
-  // The companion matrix of the monic s_q(beta) - c(x), c(x) = (v_q / v_p)(s_p(x) + S_p) - S_q.
-  Matrix companion(nq, std::vector<Rational>(nq, Rational(0)));
-  for (std::size_t i = 1; i < nq; ++i) companion[i][i - 1] = 1;
-  for (std::size_t i = 1; i < nq; ++i) companion[i][nq - 1] = -q.s[i] / q.s[nq];
-  std::vector<Rational> values;
-  values.reserve(degree + 1);
+  // The companion matrix of the monic s_q(beta) - c(x), c(x) = (v_q / v_p)(s_p(x) + S_p) - S_q,
+  // as an integer matrix over a common denominator delta; x_q, y_q as integer multiples.
+  mpz_class scale_x, scale_y;
+  const std::vector<mpz_class> xq_int = integer_multiple(q.x.empty() ? Poly{Rational(0)} : q.x, scale_x);
+  const std::vector<mpz_class> yq_int = integer_multiple(q.y.empty() ? Poly{Rational(0)} : q.y, scale_y);
+  // One denominator for every node (delta for the companion matrices, lambda for the
+  // differences), so the values are integers over one positive constant.
+  struct Node { std::vector<Rational> last; Rational ax, ay; };
+  std::vector<Node> nodes;
+  mpz_class delta(1), den_ax(1), den_ay(1);
   for (std::size_t i = 0; i <= degree; ++i) {
     const Rational x = x0 + (x1 - x0) * Rational(static_cast<long>(i), static_cast<long>(degree));
     const Rational c = vq / vp * (evaluate(p.s, x) + p.offset) - q.offset;
-    companion[0][nq - 1] = -(q.s[0] - c) / q.s[nq];
-    const Matrix xq = evaluate_at(q.x, companion), yq = evaluate_at(q.y, companion);
-    Matrix dx = identity(nq, evaluate(p.x, x)), dy = identity(nq, evaluate(p.y, x));
+    Node node{std::vector<Rational>(nq), evaluate(p.x, x), evaluate(p.y, x)};
+    node.last[0] = -(q.s[0] - c) / q.s[nq];
+    for (std::size_t j = 1; j < nq; ++j) node.last[j] = -q.s[j] / q.s[nq];
+    for (const Rational& e : node.last) mpz_lcm(delta.get_mpz_t(), delta.get_mpz_t(), e.get_den_mpz_t());
+    mpz_lcm(den_ax.get_mpz_t(), den_ax.get_mpz_t(), node.ax.get_den_mpz_t());
+    mpz_lcm(den_ay.get_mpz_t(), den_ay.get_mpz_t(), node.ay.get_den_mpz_t());
+    nodes.push_back(std::move(node));
+  }
+  // X = xq(C) = Xs / den_x with Xs = scale_x delta^deg xq(C' / delta), C' = delta C; likewise Y.
+  mpz_class den_x, den_y;
+  mpz_pow_ui(den_x.get_mpz_t(), delta.get_mpz_t(), xq_int.size() - 1);
+  mpz_pow_ui(den_y.get_mpz_t(), delta.get_mpz_t(), yq_int.size() - 1);
+  den_x *= scale_x;
+  den_y *= scale_y;
+  mpz_class lambda, den_a;
+  mpz_lcm(lambda.get_mpz_t(), den_x.get_mpz_t(), den_y.get_mpz_t());
+  mpz_lcm(den_a.get_mpz_t(), den_ax.get_mpz_t(), den_ay.get_mpz_t());
+  lambda *= den_a;
+  const mpz_class fx = lambda / den_x, fy = lambda / den_y;
+  const mpz_class circle = required2_.get_num() * lambda * lambda;
+  std::vector<mpz_class> values;
+  values.reserve(degree + 1);
+  for (const Node& node : nodes) {
+    std::vector<mpz_class> last_int;
+    for (const Rational& e : node.last) last_int.push_back(e.get_num() * (delta / e.get_den()));
+    const Matrix xs = scaled_polynomial_at(xq_int, delta, last_int), ys = scaled_polynomial_at(yq_int, delta, last_int);
+    // Lambda (ax I - X) and Lambda (ay I - Y).
+    Matrix dx = scalar_matrix(nq, node.ax.get_num() * (lambda / node.ax.get_den()));
+    Matrix dy = scalar_matrix(nq, node.ay.get_num() * (lambda / node.ay.get_den()));
     for (std::size_t r = 0; r < nq; ++r)
-      for (std::size_t s = 0; s < nq; ++s) { dx[r][s] -= xq[r][s]; dy[r][s] -= yq[r][s]; }
+      for (std::size_t t = 0; t < nq; ++t) { dx[r][t] -= xs[r][t] * fx; dy[r][t] -= ys[r][t] * fy; }
+    // den(d^2) Lambda^2 f(x, C) = den(d^2) (DX^2 + DY^2) - num(d^2) Lambda^2 I: its
+    // determinant is R(x) times (den(d^2) Lambda^2)^nq, the same positive factor at every node.
     Matrix f = product(dx, dx);
     const Matrix dy2 = product(dy, dy);
     for (std::size_t r = 0; r < nq; ++r) {
-      for (std::size_t s = 0; s < nq; ++s) f[r][s] += dy2[r][s];
-      f[r][r] -= required2_;
+      for (std::size_t t = 0; t < nq; ++t) f[r][t] = (f[r][t] + dy2[r][t]) * required2_.get_den();
+      f[r][r] -= circle;
     }
     values.push_back(determinant(std::move(f)));
   }
-  const Poly norm = interpolate_on_unit_grid(std::move(values));  // R(x0 + (x1 - x0) u)
+  const Poly norm = interpolate_on_unit_grid(std::move(values));  // a positive multiple of R(x0 + (x1 - x0) u)
   // R vanishing identically: h and f share a component (not equal parameters, tested above).
   if (norm.empty()) return {false, std::nullopt};
   const auto u = negative_point_on_unit_interval(norm);

@@ -7,6 +7,7 @@ phplan_test(oracle_tests
   mp_oracle.cpp
   test_oracle_measures.cpp
   test_oracle_certificates.cpp
+  test_oracle_separation_exact.cpp
   test_oracle_chains.cpp
   mp_spatial_oracle.cpp
   test_oracle_spatial.cpp

@@ -28,9 +28,6 @@ using namespace phplan::oracle::testing;
 
 namespace {
 
-// Below this relative gap between the minimum separation and the bound, certify_separation may
-// report "undecided" (not certified, no witness): it has no exact fallback.
-constexpr double kSeparationResolution = 1e-10;
 // certify_separation's enclosure budget (kernel/certificates.h: the width may exceed the
 // tolerance once it is spent).
 constexpr long kSeparationEnclosureBudget = 100000;
@@ -541,12 +538,9 @@ void check_separation(FailureLog& log, const std::string& tag, const PHQuintic<d
       const bool holds = gap > Mp(0);
       const std::string near = abs(gap) < Mp(kTol) ? "(gap<tol)" : "";
       if (r.certified && !holds) log.add("UNSOUND-CERTIFIED", ctx);
-      // Separation has no exact fallback (docs/math.md): within binary64 resolution of the
-      // positions and its branch and bound (1e-10 relative here) it may stay undecided, but never
-      // wrongly decided.
-      const bool resolvable = abs(gap) > Mp(kSeparationResolution) * max(Mp(1), v);
-      if (!r.certified && holds && resolvable) log.add("INCOMPLETE-NOT-CERTIFIED" + near, ctx);
-      if (!holds && !r.certified && !r.witness_s && resolvable) log.add("WITNESS-MISSING" + near, ctx);
+      // The decision is complete (the exact fallback, docs/math.md): never undecided.
+      if (!r.certified && holds) log.add("INCOMPLETE-NOT-CERTIFIED" + near, ctx);
+      if (!holds && !r.certified && !r.witness_s) log.add("WITNESS-MISSING" + near, ctx);
     }
   }
   if (r.witness_s.has_value() != r.witness_time.has_value()) log.add("WITNESS-FIELDS", ctx);

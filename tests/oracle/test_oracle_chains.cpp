@@ -14,8 +14,6 @@ using namespace phplan::oracle::testing;
 namespace {
 
 constexpr double kTol = 1e-9;
-// certify_separation has no exact fallback: within this relative gap it may stay undecided.
-constexpr double kSeparationResolution = 1e-10;
 
 // A random G2 chain of `segments` curves, built by the kernel's forward construction (the
 // joints themselves are checked against exact references in tests/kernel/ph_chain_test.cpp).
@@ -149,7 +147,7 @@ TEST(OracleChains, SeparationAlongWholeChains) {
     if (!(Mp(r.upper) >= v - err)) log.add("UNSOUND-UPPER", ctx);
     if (!(r.upper - r.lower <= kTol + 4 * ulp(r.upper))) log.add("WIDTH", ctx);
     const Mp gap = v - Mp(required);
-    if (abs(gap) > Mp(kSeparationResolution) * max(Mp(1), v)) {
+    if (abs(gap) > err) {  // complete: the exact fallback decides what intervals cannot
       if (r.certified != (gap > Mp(0))) log.add("DECISION", ctx);
     }
     if (r.witness_s) {
