@@ -24,8 +24,9 @@ namespace phplan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Nodes spent separating the enclosure from the margin before giving up as undecided.
-constexpr long kDecisionBudget = 20000;
+// Nodes spent separating the enclosure from the margin before the exact fallback decides the
+// pieces left (windows of the exact fallback cost about as much as a few thousand nodes).
+constexpr long kDecisionBudget = 2000;
 // Nodes spent on the enclosure: where the relative motion is nearly uniform over a long time
 // and sharply curved (sigma nearly vanishing), the bounds converge slowly; past this budget
 // the (valid, wider) enclosure is reported as it stands.
@@ -365,9 +366,12 @@ SeparationCertificate certify_separation(std::span<const PHQuintic<double>> a, s
     cert.exact_fallback = true;
     ExactSeparation exact(a, b, required, speeds.a, speeds.b);
     std::sort(undecided.begin(), undecided.end(), [](const Node& x, const Node& y) { return x.s0 < y.s0; });
+    // Pieces near each other form one window (each window costs an exact interpolation per
+    // segment pair it meets; a wider one only a little more subdivision).
+    const double near = std::ldexp(horizon, -10);
     for (std::size_t i = 0; i < undecided.size() && !exact_violation;) {
-      std::size_t j = i;  // adjacent pieces form one window
-      while (j + 1 < undecided.size() && undecided[j + 1].s0 <= undecided[j].s1) ++j;
+      std::size_t j = i;
+      while (j + 1 < undecided.size() && undecided[j + 1].s0 <= undecided[j].s1 + near) ++j;
       const ExactSeparationVerdict v = exact.violation(undecided[i].s0, undecided[j].s1);
       exact_violation = v.violation;
       decided = decided && v.decided;
