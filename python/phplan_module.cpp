@@ -376,7 +376,8 @@ PYBIND11_MODULE(_phplan, m) {
   bind_certificate<SeparationCertificate>(m, "SeparationCertificate")
       .def_readonly("required", &SeparationCertificate::required)
       .def_readonly("witness_time", &SeparationCertificate::witness_time, "time of the proven violation")
-      .def_readonly("witness_s", &SeparationCertificate::witness_s, "a's arc length at the proven violation");
+      .def_readonly("witness_s", &SeparationCertificate::witness_s, "a's arc length at the proven violation")
+      .def_readonly("exact_fallback", &SeparationCertificate::exact_fallback);
 
   bind_certificate<ClimbCertificate>(m, "ClimbCertificate")
       .def_readonly("lowest", &ClimbCertificate::lowest, "lower <= min gamma <= lowest (degrees)")
