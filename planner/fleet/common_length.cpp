@@ -188,7 +188,13 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
     SeparatedChoice choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
     if (choice.chosen.empty() && options.mode == PlanMode::optimal && options.chains) {
       std::vector<bool> widen(n, false);
-      for (const auto& [p, q] : choice.deconflicted) widen[p] = widen[q] = true;
+      // Pairs that start closer than the separation conflict whatever their shapes.
+      const auto apart_at_start = [&](int p, int q) {
+        const Pose &a = problems[p].spec().start, &b = problems[q].spec().start;
+        return std::hypot(a.x - b.x, a.y - b.y) >= separation;
+      };
+      for (const auto& [p, q] : choice.deconflicted)
+        if (apart_at_start(p, q)) widen[p] = widen[q] = true;
       bool widened = false;
       for (std::size_t i = 0; i < n; ++i)
         if (widen[i])

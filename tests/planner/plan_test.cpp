@@ -343,16 +343,17 @@ TEST(Planner, LoneUavsAreStretchedToTheLengthAPacerSets) {
 // the planner tries meets at the centre at one instant, so no combination of alternatives is
 // conflict-free. The plan is infeasible, naming a pair and its closest approach, and that pair's
 // reported paths are refuted by the certificate itself.
-TEST(Planner, ConvergingFleetThatCannotBeDeconflictedNamesThePairAndItsClosestApproach) {
+// Two UAVs that start 1.5 apart (separation 2) and cross: no shape of any length separates
+// them, so the plan is infeasible and names the pair with its certified closest approach.
+TEST(Planner, FleetThatCannotBeDeconflictedNamesThePairAndItsClosestApproach) {
   Scenario s;
-  s.name = "converge";
+  s.name = "too-close";
   s.separation = 2;
-  for (int i = 0; i < 3; ++i) {
-    const double a = 2 * std::numbers::pi * i / 3;
+  for (int i = 0; i < 2; ++i) {
     UavSpec u;
     u.id = "U" + std::to_string(i);
-    u.start = {15 * std::cos(a), 15 * std::sin(a), std::remainder(a + std::numbers::pi, 2 * std::numbers::pi)};
-    u.goal = {-u.start.x, -u.start.y, u.start.heading};
+    u.start = {0, 1.5 * i, 0};
+    u.goal = {30, i == 0 ? 10.0 : -10.0, 0};
     u.min_turn_radius = 3;
     s.uavs.push_back(u);
   }

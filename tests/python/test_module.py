@@ -27,9 +27,11 @@ SAMPLE = DATA / "two-uav-sample.json"
 GENTLE = DATA / "gentle-scenario.json"
 
 
+# The sample in paper mode: single quintics, which the per-curve tests below take one by one
+# (an optimal plan may fly chains: phplan.segments).
 @pytest.fixture(scope="module")
 def sample_report():
-    return phplan.plan(SAMPLE)
+    return phplan.plan(SAMPLE, mode="paper")
 
 
 @pytest.fixture(scope="module")
@@ -76,7 +78,7 @@ def exact_displacement(curve):
 
 
 def test_plan_solves_the_sample_with_equal_lengths(sample_report):
-    assert sample_report["status"] == "solved" and sample_report["mode"] == "optimal"
+    assert sample_report["status"] == "solved" and sample_report["mode"] == "paper"
     common = sample_report["common_length"]
     for uav in sample_report["uavs"]:
         assert abs(uav["length"] - common) <= 1e-9 * common
