@@ -190,8 +190,8 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
       std::vector<bool> widen(n, false);
       // Pairs that start closer than the separation conflict whatever their shapes.
       const auto apart_at_start = [&](int p, int q) {
-        const Pose &a = problems[p].spec().start, &b = problems[q].spec().start;
-        return std::hypot(a.x - b.x, a.y - b.y) >= separation;
+        const Pose &from_p = problems[p].spec().start, &from_q = problems[q].spec().start;
+        return std::hypot(from_p.x - from_q.x, from_p.y - from_q.y) >= separation;
       };
       for (const auto& [p, q] : choice.deconflicted)
         if (apart_at_start(p, q)) widen[p] = widen[q] = true;
