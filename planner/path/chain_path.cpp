@@ -16,6 +16,9 @@ namespace {
 constexpr double kGuesses[] = {0.1, 0.3, 1, 3};
 // Segments longer than this times the knots' distance (plus a full turn) are not considered.
 constexpr double kMaxStretch = 3;
+// The offsets (in units of the curvature bound) a knot's curvature is retried at when the
+// segment ending at it has no cold fit, nearest first.
+constexpr double kKnotCurvatureRetries[] = {0.25, -0.25, 0.5, -0.5, 1, -1, 2, -2};
 // Samples of the max |kappa| estimate when choosing among a segment's solutions.
 constexpr int kKappaSamples = 64;
 
@@ -96,7 +99,17 @@ std::optional<ChainCandidate> fit_chain(std::vector<Knot> knots, double kappa_li
   ChainCandidate out;
   const bool warm_fits = warm && warm->knots.size() == knots.size();
   for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
-    const auto seg = fit_segment(knots[i], knots[i + 1], kappa_limit, warm_fits ? &warm->fits[i] : nullptr);
+    auto seg = fit_segment(knots[i], knots[i + 1], kappa_limit, warm_fits ? &warm->fits[i] : nullptr);
+    // A knot's curvature is the skeleton's guess, not a requirement: two knots of curvature 0
+    // admit only a straight quintic (w0, w1, w2 collinear), and near-straight data admit few
+    // pairs. A cold fit that fails retries the far knot's curvature at the nearest other values
+    // of kKnotCurvatureRetries (the refinement moves it on from there).
+    for (std::size_t r = 0; !seg && !warm_fits && r < std::size(kKnotCurvatureRetries); ++r) {
+      Knot retry = knots[i + 1];
+      retry.kappa = std::clamp(retry.kappa + kKnotCurvatureRetries[r] * kappa_limit, -kappa_limit, kappa_limit);
+      if (retry.kappa == knots[i + 1].kappa) continue;
+      if ((seg = fit_segment(knots[i], retry, kappa_limit, nullptr))) knots[i + 1].kappa = retry.kappa;
+    }
     if (!seg) return std::nullopt;
     out.fits.push_back(*seg);
     out.segments.push_back(seg->curve);

@@ -34,8 +34,13 @@ constexpr double kRefineMargin = 1e-3;
 // Routes tried per UAV (distinct classes around the zones), how far beyond the chord's box
 // zones are considered (in turn radii, beyond the chord), and how much longer than the best
 // chain a route may be to be tried.
-constexpr int kRoutes = 3;
+constexpr int kRoutes = 4;
 constexpr double kRouteReach = 4, kRouteCut = 1.05;
+// The skeletons' tightest turn radius, in turn radii.
+constexpr double kSkeletonInflation = 1.05;
+// A route's corners closer than this many turn radii to the next, turning at most kWrapTurn in
+// all, wrap round one zone: one via pose (route_search.h, via_poses).
+constexpr double kWrapSpacing = 2, kWrapTurn = std::numbers::pi / 3;
 // Skeletons a quick chain search tries (direct ones only), and the chains its refinements fit
 // at most.
 constexpr std::size_t kQuickSkeletons = 2;
@@ -58,9 +63,11 @@ constexpr double kWidening = 1.02;
 constexpr int kWideningSteps = 20;
 
 // The start, the route's corners as via poses, the goal.
-std::vector<Pose> route_poses(const Route& route, const Pose& from, const Pose& to) {
+// merge_spacing, merge_turn: as via_poses (0: a pose at every corner).
+std::vector<Pose> route_poses(const Route& route, const Pose& from, const Pose& to, double merge_spacing = 0,
+                              double merge_turn = 0) {
   std::vector<Pose> poses{from};
-  for (const Pose& via : via_poses(route, {from.x, from.y}, {to.x, to.y})) poses.push_back(via);
+  for (const Pose& via : via_poses(route, {from.x, from.y}, {to.x, to.y}, merge_spacing, merge_turn)) poses.push_back(via);
   poses.push_back(to);
   return poses;
 }
@@ -156,16 +163,24 @@ RouteSearch UavProblem::routes_around_zones() const {
   std::vector<Zone> near;
   for (int k : near_ids) near.push_back(zones_.zones()[k]);
   const Complex<double> start{from.x, from.y}, goal{to.x, to.y};
-  // With room for the chain to cut corners first; where that closes a gap, as tight as the
-  // chain's own margin.
+  // The first and last legs cost the turn they need from the end headings (at the skeletons'
+  // radius), so a route does not start against the heading.
+  const RouteTurns turns{from.heading, to.heading, kSkeletonInflation * rho};
+  // With room for the chain to cut corners, and as tight as the chain's own margin (a gap the
+  // room closes, threaded at the margin): the classes of both, shortest first.
   RouteSearch found;
   for (double room : {kRouteRoom, kRefineMargin}) {
     const double clearance = spec_.safety_margin + room * rho;
-    found = search_routes(start, goal, near, clearance, kRoutes);
-    if (found.routes.empty()) continue;
-    for (Route& r : found.routes) r = pull_taut(r, start, goal, near, spec_.safety_margin + std::max(0.5 * room, kRefineMargin) * rho);
-    break;
+    RouteSearch pass = search_routes(start, goal, near, clearance, kRoutes, turns);
+    if (found.routes.empty() && pass.routes.empty()) found.closing_zones = std::move(pass.closing_zones);
+    for (Route& r : pass.routes) {
+      if (std::any_of(found.routes.begin(), found.routes.end(), [&](const Route& f) { return f.signature == r.signature; })) continue;
+      found.routes.push_back(pull_taut(r, start, goal, near, spec_.safety_margin + std::max(0.5 * room, kRefineMargin) * rho, turns));
+    }
   }
+  std::stable_sort(found.routes.begin(), found.routes.end(), [](const Route& a, const Route& b) { return a.length < b.length; });
+  if (found.routes.size() > static_cast<std::size_t>(kRoutes)) found.routes.resize(kRoutes);
+  if (!found.routes.empty()) found.closing_zones.clear();
   for (int& z : found.closing_zones) z = near_ids[z];
   return found;
 }
@@ -175,16 +190,26 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
   const JointPattern arcs_only{.min_straight = INFINITY}, with_straights{};
   const Pose& from = spec_.start;
   const Pose& to = spec_.goal;
-  // Via poses on the shortest routes around the zones, when they block the straight line (the
-  // first route has corners): start, the corners' poses, goal.
-  std::vector<std::vector<Pose>> routes;
+  // Via poses on the shortest routes around the zones, when they block the straight line (no
+  // route is direct): start, the corners' poses, goal. Each route gives its wraps round zones
+  // merged into one pose each first (few knots, few segments), then a pose at every corner
+  // (closer to the route where the merged legs cut into a zone's margin).
+  struct RoutePoses {
+    std::vector<Pose> poses;
+    std::size_t route;  // index into the routes found
+  };
+  std::vector<RoutePoses> routes;
   std::vector<double> route_lengths;
   if (search == ChainSearch::full) {
     const RouteSearch found = routes_around_zones();
-    if (!found.routes.empty() && !found.routes.front().corners.empty())
+    const bool blocked = std::none_of(found.routes.begin(), found.routes.end(), [](const Route& r) { return r.corners.empty(); });
+    if (!found.routes.empty() && blocked)
       for (const Route& r : found.routes) {
-        routes.push_back(route_poses(r, from, to));
+        const std::size_t index = route_lengths.size();
         route_lengths.push_back(r.length);
+        routes.push_back({route_poses(r, from, to, kWrapSpacing * rho, kWrapTurn), index});
+        if (std::vector<Pose> every = route_poses(r, from, to); every.size() != routes.back().poses.size())
+          routes.push_back({std::move(every), index});
       }
   }
   // Skeletons in the order they tend to give short chains (the routes around zones first, then
@@ -208,7 +233,7 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
     skeletons.push_back(k);
   const double good = kGoodChain * dubins_shortest_path(from, to, rho).length();
   std::optional<Candidate> best;
-  std::vector<bool> route_done(routes.size(), false);
+  std::vector<bool> route_done(route_lengths.size(), false);
   if (search == ChainSearch::quick) skeletons.resize(kQuickSkeletons);
   for (const Skeleton& k : skeletons) {
     if (best && best->length <= good) break;
@@ -216,8 +241,9 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
     if (k.route != kDirect) {
       // A route far longer than the best chain cannot give a shorter one (chains cut its corners
       // by little).
-      if (route_done[k.route] || (best && route_lengths[k.route] > kRouteCut * best->length)) continue;
-      knots = route_knots(routes[k.route], k.inflation * rho, k.pattern);
+      const std::size_t route = routes[k.route].route;
+      if (route_done[route] || (best && route_lengths[route] > kRouteCut * best->length)) continue;
+      knots = route_knots(routes[k.route].poses, k.inflation * rho, k.pattern);
     } else {
       std::vector<std::pair<double, DubinsWord>> words;
       for (DubinsWord w : kDubinsWords)
@@ -233,8 +259,10 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
       chain = refine_chain(*chain, kappa_max(), rho, [&](const PHQuintic<double>& s) { return segment_excess(s, margin); },
                            std::nullopt, {.fits = search == ChainSearch::quick ? kQuickRefineFits : RefineLimits{}.fits});
       if (auto c = certified_chain(*chain)) {
+        // A route's variants end at a chain that follows it closely (one far longer than the
+        // route has cut no corner and missed a turn the next variant may make).
+        if (k.route != kDirect && c->length <= kRouteCut * route_lengths[routes[k.route].route]) route_done[routes[k.route].route] = true;
         if (!best || c->length < best->length) best = std::move(c);
-        if (k.route != kDirect) route_done[k.route] = true;
         break;
       }
     }
@@ -373,7 +401,7 @@ std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double t
   // target and solved to it.
   for (const Route& r : routes_around_zones().routes) {
     if (r.corners.empty() || r.length > target) continue;
-    const auto knots = route_knots(route_poses(r, from, to), radius);
+    const auto knots = route_knots(route_poses(r, from, to, kWrapSpacing * rho, kWrapTurn), radius);
     const auto chain = knots ? fit_chain(*knots, kappa_max()) : std::nullopt;
     if (chain && keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
   }

@@ -1,5 +1,7 @@
 #include "route_search.h"
 
+#include "dubins.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -139,6 +141,45 @@ struct RayFrame {
 
 }  // namespace
 
+double turn_then_straight(const Pose& from, const Complex<double>& p, double r) {
+  const P a(from.x, from.y), u(std::cos(from.heading), std::sin(from.heading));
+  double best = INFINITY;
+  for (double side : {1.0, -1.0}) {
+    const P center = a + side * r * P(-u.im, u.re);
+    const P v = p - center;
+    const double d = length(v);
+    if (!(d >= r)) continue;
+    const double tangent = std::sqrt(d * d - r * r);
+    // Tangent point at angle phi on the circle: v = e^{i phi} (r + i side tangent).
+    const double phi = std::atan2(v.im, v.re) - side * std::atan2(tangent, r);
+    const double start_angle = std::atan2(a.im - center.im, a.re - center.re);
+    const double arc =
+        std::fmod(std::fmod(side * (phi - start_angle), 2 * std::numbers::pi) + 2 * std::numbers::pi, 2 * std::numbers::pi);
+    best = std::min(best, r * arc + tangent);
+  }
+  return best;
+}
+
+namespace {
+
+// The cost of a route's leg from a to b (RouteTurns): from_start when a is the start, to_goal
+// when b is the goal.
+struct LegCost {
+  P start, goal;
+  std::optional<RouteTurns> turns;
+  double operator()(const P& a, const P& b, bool from_start, bool to_goal) const {
+    if (!turns) return length(b - a);
+    if (from_start && to_goal)
+      return dubins_shortest_path({start.re, start.im, turns->start_heading}, {goal.re, goal.im, turns->goal_heading}, turns->radius)
+          .length();
+    if (from_start) return turn_then_straight({start.re, start.im, turns->start_heading}, b, turns->radius);
+    if (to_goal) return turn_then_straight({goal.re, goal.im, turns->goal_heading + std::numbers::pi}, a, turns->radius);
+    return length(b - a);
+  }
+};
+
+}  // namespace
+
 double signed_distance_estimate(const Complex<double>& p, const Zone& zone) {
   if (const auto* d = std::get_if<DiscZone>(&zone)) return length(p - d->center) - d->radius;
   const auto& v = std::get<PolygonZone>(zone).vertices;
@@ -149,7 +190,8 @@ double signed_distance_estimate(const Complex<double>& p, const Zone& zone) {
 
 
 RouteSearch search_routes(const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
-                          double clearance, int count) {
+                          double clearance, int count, const std::optional<RouteTurns>& turns) {
+  const LegCost leg{start, goal, turns};
   const double tested = clearance * (1 - kTangentSlack);
   // Each zone's box grown by the clearance: a segment whose box misses it keeps the clearance.
   std::vector<std::array<double, 4>> boxes;
@@ -230,7 +272,7 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
     }
     for (std::size_t j = 1; j < n; ++j) {
       if (j == label.node || static_cast<int>(at_node[j].size()) >= count || !visible(label.node, j)) continue;
-      const double g = label.g + length(nodes[j].at - nodes[label.node].at);
+      const double g = label.g + leg(nodes[label.node].at, nodes[j].at, label.node == 0, j == 1);
       open.push({g + length(goal - nodes[j].at), pushed++, Label{g, j, self}});
     }
   }
@@ -272,7 +314,8 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
 }
 
 Route pull_taut(const Route& route, const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
-                double clearance) {
+                double clearance, const std::optional<RouteTurns>& turns) {
+  const LegCost leg{start, goal, turns};
   const RayFrame frame(start, goal, zones);
   std::vector<P> points{start};
   points.insert(points.end(), route.corners.begin(), route.corners.end());
@@ -282,11 +325,18 @@ Route pull_taut(const Route& route, const Complex<double>& start, const Complex<
     for (std::size_t k = from; k < to; ++k) frame.add_crossings(points[k], points[k + 1], s);
     return s;
   };
+  const std::size_t last = points.size() - 1;
+  const auto cost = [&](std::size_t from, std::size_t to) { return leg(points[from], points[to], from == 0, to == last); };
   const auto shortcut_keeps_class = [&](std::size_t from, std::size_t to) {
     std::vector<int> s(zones.size(), 0);
     frame.add_crossings(points[from], points[to], s);
-    return s == crossings(from, to) &&
-           std::all_of(zones.begin(), zones.end(), [&](const Zone& z) { return keeps_clear(points[from], points[to], z, clearance); });
+    if (s != crossings(from, to) ||
+        !std::all_of(zones.begin(), zones.end(), [&](const Zone& z) { return keeps_clear(points[from], points[to], z, clearance); }))
+      return false;
+    if (!turns || (from != 0 && to != last)) return true;
+    double along = 0;
+    for (std::size_t k = from; k < to; ++k) along += cost(k, k + 1);
+    return cost(from, to) <= along * (1 + 1e-12);
   };
   Route out;
   out.signature = route.signature;
@@ -295,21 +345,52 @@ Route pull_taut(const Route& route, const Complex<double>& start, const Complex<
     std::size_t next = i + 1;
     for (std::size_t j = points.size() - 1; j > i + 1; --j)
       if (shortcut_keeps_class(i, j)) { next = j; break; }
-    out.length += length(points[next] - points[i]);
+    out.length += cost(i, next);
     if (next + 1 < points.size()) out.corners.push_back(points[next]);
     i = next;
   }
   return out;
 }
 
-std::vector<Pose> via_poses(const Route& route, const Complex<double>& start, const Complex<double>& goal) {
+std::vector<Pose> via_poses(const Route& route, const Complex<double>& start, const Complex<double>& goal, double merge_spacing,
+                            double merge_turn) {
+  std::vector<P> points{start};
+  points.insert(points.end(), route.corners.begin(), route.corners.end());
+  points.push_back(goal);
+  const auto turn_at = [&](std::size_t k) {  // the route's turning angle at points[k]
+    const P in = points[k] - points[k - 1], out = points[k + 1] - points[k];
+    return std::abs(std::atan2(in.re * out.im - in.im * out.re, in.re * out.re + in.im * out.im));
+  };
   std::vector<Pose> out;
-  const auto& c = route.corners;
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const P in = c[k] - (k == 0 ? start : c[k - 1]);
-    const P out_dir = (k + 1 == c.size() ? goal : c[k + 1]) - c[k];
-    const P bisector = in / length(in) + out_dir / length(out_dir);
-    out.push_back({c[k].re, c[k].im, std::atan2(bisector.im, bisector.re)});
+  // Runs of corners closer than merge_spacing to the next one (a wrap round one zone, its
+  // inflation's polygon), each turning at most merge_turn, become one pose: the middle of the
+  // run's polyline, heading along it there (tangent to the inflation, whose polygon
+  // circumscribes it).
+  for (std::size_t first = 1; first + 1 < points.size();) {
+    std::size_t last = first;
+    double turn = turn_at(first);
+    while (last + 2 < points.size() && length(points[last + 1] - points[last]) < merge_spacing && turn + turn_at(last + 1) <= merge_turn)
+      turn += turn_at(++last);
+    if (first == last) {
+      const P in = points[first] - points[first - 1], out_dir = points[first + 1] - points[first];
+      const P bisector = in / length(in) + out_dir / length(out_dir);
+      out.push_back({points[first].re, points[first].im, std::atan2(bisector.im, bisector.re)});
+    } else {
+      double half = 0;
+      for (std::size_t k = first; k < last; ++k) half += 0.5 * length(points[k + 1] - points[k]);
+      std::size_t k = first;
+      for (; k + 1 < last && length(points[k + 1] - points[k]) < half; ++k) half -= length(points[k + 1] - points[k]);
+      const P edge = points[k + 1] - points[k];
+      const double edge_length = length(edge);
+      const P at = points[k] + (half / edge_length) * edge;
+      // At a corner (the middle of a symmetric wrap), along the bisector of its edges.
+      constexpr double kAtCorner = 1e-9;
+      P along = edge / edge_length;
+      if (half >= (1 - kAtCorner) * edge_length && k + 1 < last) along += (points[k + 2] - points[k + 1]) / length(points[k + 2] - points[k + 1]);
+      else if (half <= kAtCorner * edge_length && k > first) along += (points[k] - points[k - 1]) / length(points[k] - points[k - 1]);
+      out.push_back({at.re, at.im, std::atan2(along.im, along.re)});
+    }
+    first = last + 1;
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include "hermite.h"  // Pose
 #include "zone.h"
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -14,12 +15,23 @@ namespace phplan {
 
 struct Route {
   std::vector<Complex<double>> corners;  // the interior corners, start and goal excluded
-  double length = 0;                     // of the polyline start, corners..., goal
+  // Of the polyline start, corners..., goal; given RouteTurns, its first and last legs (or the
+  // direct leg: the Dubins distance of the two poses) measured as they say.
+  double length = 0;
   // Per zone, the signed number of times the route crosses the ray from a point of the zone
   // perpendicular to the chord, away from it (+1 crossing it in the chord's direction): 0 passes
   // the zone on the chord's side, 1 on the far side. Equal signatures: the same class (the routes
   // are homologous around every zone).
   std::vector<int> signature;
+};
+
+// The headings a vehicle leaves and arrives with and its turn radius: with them the first and
+// last legs of a route cost the shortest turn-then-straight path (an arc of the turn radius
+// from the start pose, then a straight to the first corner; the same backwards from the goal),
+// so a route that starts against the start heading pays for turning round. Without them every
+// leg costs its straight length.
+struct RouteTurns {
+  double start_heading = 0, goal_heading = 0, radius = 0;
 };
 
 struct RouteSearch {
@@ -39,16 +51,27 @@ struct RouteSearch {
 // (any other value winds around the zone: never the shortest of a class that matters). The direct
 // segment, when clear, is the first route (no corners).
 RouteSearch search_routes(const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
-                          double clearance, int count);
+                          double clearance, int count, const std::optional<RouteTurns>& turns = std::nullopt);
 
 // The route with corners removed while the segment joining their neighbours keeps `clearance`
-// (a smaller one than the search's: the room a chain cuts corners in) and the class stays.
+// (a smaller one than the search's: the room a chain cuts corners in), the class stays and,
+// given `turns`, the route's length does not grow (a shortcut from the start may need a longer
+// turn).
 Route pull_taut(const Route& route, const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
-                double clearance);
+                double clearance, const std::optional<RouteTurns>& turns = std::nullopt);
 
 // The route's corners as via poses, each heading along the bisector of the route's incoming and
-// outgoing directions there.
-std::vector<Pose> via_poses(const Route& route, const Complex<double>& start, const Complex<double>& goal);
+// outgoing directions there; a run of corners each closer than `merge_spacing` to the next
+// (a wrap round one zone) that turns at most `merge_turn` radians in all is one pose, at the
+// middle of the run's polyline, heading along it (0 keeps every corner).
+std::vector<Pose> via_poses(const Route& route, const Complex<double>& start, const Complex<double>& goal,
+                            double merge_spacing = 0, double merge_turn = 0);
+
+// The shortest path that turns at radius r from `from` and then flies straight to p: over both
+// turning directions, the arc to the tangent point of p plus the tangent (docs/math.md,
+// "Routes"). A point inside one turning circle has no such path on that side; the other side
+// always has one.
+double turn_then_straight(const Pose& from, const Complex<double>& p, double r);
 
 // The signed distance of scenario.md from p to the zone (negative inside), in binary64: for
 // search objectives only.

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
 namespace phplan {
 namespace {
@@ -111,6 +112,71 @@ TEST(RouteSearch, ViaPosesHeadAlongTheBisectors) {
   ASSERT_EQ(v.size(), 1u);
   EXPECT_DOUBLE_EQ(v[0].x, 10);
   EXPECT_NEAR(v[0].heading, 0, 1e-15);
+}
+
+
+TEST(RouteSearch, ViaPosesMergeAWrapIntoOnePoseAtItsMiddle) {
+  // The route over a disc on the chord wraps it in several corners; by symmetry the middle of
+  // the wrap is above the centre, heading along the chord.
+  const std::vector<Zone> zones{DiscZone{{10, 0}, 3}};
+  const RouteSearch s = search_routes({0, 0}, {20, 0}, zones, 1, 1);
+  ASSERT_EQ(s.routes.size(), 1u);
+  const Route& r = s.routes[0];
+  ASSERT_GE(r.corners.size(), 3u);
+  EXPECT_EQ(via_poses(r, {0, 0}, {20, 0}).size(), r.corners.size());
+  const std::vector<Pose> merged = via_poses(r, {0, 0}, {20, 0}, 100, std::numbers::pi);
+  ASSERT_EQ(merged.size(), 1u);
+  EXPECT_NEAR(merged[0].x, 10, 1e-9);
+  EXPECT_GE(std::abs(merged[0].y), 4 - 1e-9);  // on the circumscribed polygon of radius 4
+  EXPECT_NEAR(merged[0].heading, 0, 1e-9);
+  // A wrap that may turn at most pi/6 in all is cut into runs: more poses, each a run's middle.
+  EXPECT_GT(via_poses(r, {0, 0}, {20, 0}, 100, std::numbers::pi / 6).size(), 1u);
+}
+
+// Brute force: the arc of radius r turned by alpha (either side), then the straight to p when
+// the heading there points at p; the least over a fine grid of alpha.
+double brute_turn_then_straight(const Pose& from, const Complex<double>& p, double r) {
+  double best = INFINITY;
+  constexpr int kSteps = 200000;
+  for (double side : {1.0, -1.0})
+    for (int k = 0; k < kSteps; ++k) {
+      const double alpha = 2 * std::numbers::pi * k / kSteps, h = from.heading + side * alpha;
+      const double cx = from.x - side * r * std::sin(from.heading), cy = from.y + side * r * std::cos(from.heading);
+      const double qx = cx + side * r * std::sin(h), qy = cy - side * r * std::cos(h);
+      const double dx = p.re - qx, dy = p.im - qy, d = std::hypot(dx, dy);
+      const double cross = std::cos(h) * dy - std::sin(h) * dx, along = std::cos(h) * dx + std::sin(h) * dy;
+      if (along >= 0 && std::abs(cross) <= 1e-4 * std::max(d, 1.0)) best = std::min(best, r * alpha + d);
+    }
+  return best;
+}
+
+TEST(RouteSearch, TurnThenStraightMatchesABruteForceSearchOfTheArc) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 20; ++k) {
+    const Pose from{3 * u(rng), 3 * u(rng), 3.1 * u(rng)};
+    const Complex<double> p{12 * u(rng), 12 * u(rng)};
+    const double r = 2 + u(rng);
+    const double exact = turn_then_straight(from, p, r);
+    EXPECT_GE(exact, std::hypot(p.re - from.x, p.im - from.y) - 1e-12) << k;
+    EXPECT_NEAR(exact, brute_turn_then_straight(from, p, r), 2e-3 * r) << k;
+  }
+  // Straight ahead costs the distance.
+  EXPECT_NEAR(turn_then_straight({0, 0, 0}, {10, 0}, 1), 10, 1e-12);
+}
+
+TEST(RouteSearch, RoutesLeaveWithTheStartHeading) {
+  // A disc across the chord: without headings the two sides tie; a start heading up makes the
+  // way over the top the shorter one, and its first leg pays for the turn.
+  const std::vector<Zone> zones{DiscZone{{10, 0}, 3}};
+  const RouteTurns up{std::numbers::pi / 2, 0, 2};
+  const RouteSearch s = search_routes({0, 0}, {20, 0}, zones, 1, 2, up);
+  ASSERT_EQ(s.routes.size(), 2u);
+  EXPECT_GT(s.routes[0].corners.front().im, 0);
+  EXPECT_LT(s.routes[1].corners.front().im, 0);
+  const RouteSearch plain = search_routes({0, 0}, {20, 0}, zones, 1, 2);
+  EXPECT_GT(s.routes[0].length, plain.routes[0].length);
+  EXPECT_GT(s.routes[1].length - s.routes[0].length, 1);
 }
 
 }  // namespace
