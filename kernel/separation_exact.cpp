@@ -2,8 +2,9 @@
 //
 // On segment k of a and j of b, flown at once, the instants are the points of the curve
 // h(t_a, t_b) = v_b (s_a(t_a) + S_a) - v_a (s_b(t_b) + S_b) = 0 in [0, 1]^2, and separation is
-// f = |r_a(t_a) - r_b(t_b)|^2 - d^2 >= 0 there. s_b is strictly increasing on the whole real
-// line (s_b' = sigma_b = |w_b|^2 >= 0, zero only at isolated points), so for each t_a the
+// f = |r_a(t_a) - r_b(t_b)|^2 - d^2 >= 0 there (the sum over two coordinates, or three for
+// spatial paths). s_b is strictly increasing on the whole real line (s_b' = sigma_b = |w_b|^2,
+// or |A_b|^2 in 3D, >= 0 and zero only at isolated points), so for each t_a the
 // polynomial h(t_a, .) has one real root t_b = phi(t_a), of odd multiplicity m, the others in
 // conjugate pairs. Hence the norm
 //   R(t_a) = prod over the roots beta of h(t_a, .) of f(t_a, beta) = G(t_a)^m K(t_a),
@@ -216,18 +217,16 @@ Rational parameter_with_length_in(const Poly& s, const Rational& lo, const Ratio
 
 }  // namespace
 
-ExactSeparation::ExactSeparation(std::span<const PHQuintic<double>> a, std::span<const PHQuintic<double>> b,
+ExactSeparation::ExactSeparation(const std::vector<ExactSegment>& a, const std::vector<ExactSegment>& b,
                                  double required, double va, double vb)
     : required2_(Rational(required) * Rational(required)) {
-  for (auto [path, speed, flight] : {std::tuple{a, va, &a_}, std::tuple{b, vb, &b_}}) {
+  for (auto [path, speed, flight] : {std::tuple{&a, va, &a_}, std::tuple{&b, vb, &b_}}) {
     flight->speed = Rational(speed);
     Rational offset(0);
-    for (const auto& c : path) {
-      const PHQuintic<Rational> exact = c.convert<Rational>();
-      const auto xy = exact.coordinates();
-      Segment seg{power_basis(xy[0]), power_basis(xy[1]), power_basis(exact.arc_length_polynomial()),
-                  offset / flight->speed, Rational(0), offset};
-      offset += exact.arc_length();
+    for (const ExactSegment& exact : *path) {
+      Segment seg{{}, power_basis(exact.arc_length), offset / flight->speed, Rational(0), offset};
+      for (const auto& coordinate : exact.position) seg.position.push_back(power_basis(coordinate));
+      offset += exact.arc_length[exact.arc_length.degree()];
       seg.end = offset / flight->speed;
       flight->segments.push_back(std::move(seg));
     }
@@ -286,8 +285,11 @@ ExactSeparationVerdict ExactSeparation::pair_violation(std::size_t ka, std::size
 std::optional<Rational> ExactSeparation::same_parameter_violation(std::size_t ka, std::size_t kb) {
   const Segment& sa = a_.segments[ka];
   const Segment& sb = b_.segments[kb];
-  const Poly dx = subtract(sa.x, sb.x), dy = subtract(sa.y, sb.y);
-  const Poly f = subtract(add(multiply(dx, dx), multiply(dy, dy)), Poly{required2_});
+  Poly f{-required2_};
+  for (std::size_t c = 0; c < sa.position.size(); ++c) {
+    const Poly d = subtract(sa.position[c], sb.position[c]);
+    f = add(f, multiply(d, d));
+  }
   const auto t = negative_point_on_unit_interval(f);
   if (!t) return std::nullopt;
   return (evaluate(sa.s, *t) + sa.offset) / a_.speed;
@@ -313,55 +315,60 @@ ExactSeparationVerdict ExactSeparation::eliminated_violation(bool along_a, std::
   const std::size_t np = p.s.size() - 1, nq = q.s.size() - 1;
   const std::size_t degree = 4 * np * nq;
   // The companion matrix of the monic s_q(beta) - c(x), c(x) = (v_q / v_p)(s_p(x) + S_p) - S_q,
-  // as an integer matrix over a common denominator delta; x_q, y_q as integer multiples.
-  mpz_class scale_x, scale_y;
-  const std::vector<mpz_class> xq_int = integer_multiple(q.x.empty() ? Poly{Rational(0)} : q.x, scale_x);
-  const std::vector<mpz_class> yq_int = integer_multiple(q.y.empty() ? Poly{Rational(0)} : q.y, scale_y);
+  // as an integer matrix over a common denominator delta; q's coordinates as integer multiples.
+  const std::size_t dimensions = q.position.size();
+  std::vector<mpz_class> scales(dimensions);
+  std::vector<std::vector<mpz_class>> q_int;
+  for (std::size_t c = 0; c < dimensions; ++c)
+    q_int.push_back(integer_multiple(q.position[c].empty() ? Poly{Rational(0)} : q.position[c], scales[c]));
   // One denominator for every node (delta for the companion matrices, lambda for the
   // differences), so the values are integers over one positive constant.
-  struct Node { std::vector<Rational> last; Rational ax, ay; };
+  struct Node { std::vector<Rational> last, at_p; };
   std::vector<Node> nodes;
-  mpz_class delta(1), den_ax(1), den_ay(1);
+  mpz_class delta(1), den_a(1);
   for (std::size_t i = 0; i <= degree; ++i) {
     const Rational x = x0 + (x1 - x0) * Rational(static_cast<long>(i), static_cast<long>(degree));
     const Rational c = vq / vp * (evaluate(p.s, x) + p.offset) - q.offset;
-    Node node{std::vector<Rational>(nq), evaluate(p.x, x), evaluate(p.y, x)};
+    Node node{std::vector<Rational>(nq), {}};
+    for (const Poly& coordinate : p.position) node.at_p.push_back(evaluate(coordinate, x));
     node.last[0] = -(q.s[0] - c) / q.s[nq];
     for (std::size_t j = 1; j < nq; ++j) node.last[j] = -q.s[j] / q.s[nq];
     for (const Rational& e : node.last) mpz_lcm(delta.get_mpz_t(), delta.get_mpz_t(), e.get_den_mpz_t());
-    mpz_lcm(den_ax.get_mpz_t(), den_ax.get_mpz_t(), node.ax.get_den_mpz_t());
-    mpz_lcm(den_ay.get_mpz_t(), den_ay.get_mpz_t(), node.ay.get_den_mpz_t());
+    for (const Rational& e : node.at_p) mpz_lcm(den_a.get_mpz_t(), den_a.get_mpz_t(), e.get_den_mpz_t());
     nodes.push_back(std::move(node));
   }
-  // X = xq(C) = Xs / den_x with Xs = scale_x delta^deg xq(C' / delta), C' = delta C; likewise Y.
-  mpz_class den_x, den_y;
-  mpz_pow_ui(den_x.get_mpz_t(), delta.get_mpz_t(), xq_int.size() - 1);
-  mpz_pow_ui(den_y.get_mpz_t(), delta.get_mpz_t(), yq_int.size() - 1);
-  den_x *= scale_x;
-  den_y *= scale_y;
-  mpz_class lambda, den_a;
-  mpz_lcm(lambda.get_mpz_t(), den_x.get_mpz_t(), den_y.get_mpz_t());
-  mpz_lcm(den_a.get_mpz_t(), den_ax.get_mpz_t(), den_ay.get_mpz_t());
+  // Coordinate c of q at C is Xs_c / den_c with Xs_c = scale_c delta^deg q_c(C' / delta),
+  // C' = delta C.
+  std::vector<mpz_class> den(dimensions), factor(dimensions);
+  mpz_class lambda(1);
+  for (std::size_t c = 0; c < dimensions; ++c) {
+    mpz_pow_ui(den[c].get_mpz_t(), delta.get_mpz_t(), q_int[c].size() - 1);
+    den[c] *= scales[c];
+    mpz_lcm(lambda.get_mpz_t(), lambda.get_mpz_t(), den[c].get_mpz_t());
+  }
   lambda *= den_a;
-  const mpz_class fx = lambda / den_x, fy = lambda / den_y;
+  for (std::size_t c = 0; c < dimensions; ++c) factor[c] = lambda / den[c];
   const mpz_class circle = required2_.get_num() * lambda * lambda;
   std::vector<mpz_class> values;
   values.reserve(degree + 1);
   for (const Node& node : nodes) {
     std::vector<mpz_class> last_int;
     for (const Rational& e : node.last) last_int.push_back(e.get_num() * (delta / e.get_den()));
-    const Matrix xs = scaled_polynomial_at(xq_int, delta, last_int), ys = scaled_polynomial_at(yq_int, delta, last_int);
-    // Lambda (ax I - X) and Lambda (ay I - Y).
-    Matrix dx = scalar_matrix(nq, node.ax.get_num() * (lambda / node.ax.get_den()));
-    Matrix dy = scalar_matrix(nq, node.ay.get_num() * (lambda / node.ay.get_den()));
-    for (std::size_t r = 0; r < nq; ++r)
-      for (std::size_t t = 0; t < nq; ++t) { dx[r][t] -= xs[r][t] * fx; dy[r][t] -= ys[r][t] * fy; }
-    // den(d^2) Lambda^2 f(x, C) = den(d^2) (DX^2 + DY^2) - num(d^2) Lambda^2 I: its
-    // determinant is R(x) times (den(d^2) Lambda^2)^nq, the same positive factor at every node.
-    Matrix f = product(dx, dx);
-    const Matrix dy2 = product(dy, dy);
+    // den(d^2) Lambda^2 f(x, C) = den(d^2) sum_c (Lambda (a_c I - X_c))^2 - num(d^2) Lambda^2 I:
+    // its determinant is R(x) times (den(d^2) Lambda^2)^nq, the same positive factor at every
+    // node.
+    Matrix f(nq, std::vector<mpz_class>(nq, mpz_class(0)));
+    for (std::size_t c = 0; c < dimensions; ++c) {
+      const Matrix xs = scaled_polynomial_at(q_int[c], delta, last_int);
+      Matrix diff = scalar_matrix(nq, node.at_p[c].get_num() * (lambda / node.at_p[c].get_den()));
+      for (std::size_t r = 0; r < nq; ++r)
+        for (std::size_t t = 0; t < nq; ++t) diff[r][t] -= xs[r][t] * factor[c];
+      const Matrix square = product(diff, diff);
+      for (std::size_t r = 0; r < nq; ++r)
+        for (std::size_t t = 0; t < nq; ++t) f[r][t] += square[r][t];
+    }
     for (std::size_t r = 0; r < nq; ++r) {
-      for (std::size_t t = 0; t < nq; ++t) f[r][t] = (f[r][t] + dy2[r][t]) * required2_.get_den();
+      for (std::size_t t = 0; t < nq; ++t) f[r][t] *= required2_.get_den();
       f[r][r] -= circle;
     }
     values.push_back(determinant(std::move(f)));
