@@ -3,6 +3,7 @@
 #include "certificates.h"
 #include "cpu_time.h"
 #include "hermite.h"
+#include "spatial_separation.h"
 
 #include <benchmark/benchmark.h>
 
@@ -137,17 +138,19 @@ BENCHMARK(BM_FalseSafeRate)->ArgsProduct({{100, 1000, 10000}, {4, 6}})->Iteratio
 // under a dip at unequal speeds, touching (the resultant route, degree 20); 2, random pairs
 // asked the midpoint of their 1e-12 enclosure (the resultant route, degree <= 100; the
 // fallback runs where intervals cannot decide, about a third of them).
+// BM_SpatialSeparationExactFallback: the same families in 3D (spatial_cases).
+template <class Curve>
 struct SeparationCase {
-  PHQuintic<double> a, b;
+  Curve a, b;
   double on_minimum, below;
   SeparationSpeeds speeds;
 };
 
-std::vector<SeparationCase> separation_cases(int family) {
+std::vector<SeparationCase<PHQuintic<double>>> separation_cases(int family) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
   const auto dyadic = [&](double lo, double hi) { return std::ldexp(std::round(std::ldexp(lo + (hi - lo) * u(rng), 5)), -5); };
-  std::vector<SeparationCase> out;
+  std::vector<SeparationCase<PHQuintic<double>>> out;
   for (int i = 0; i < 16; ++i) {
     const double c = dyadic(0.5, 1.25), q = dyadic(0.1, 0.75), x0 = dyadic(-2, 2), y0 = dyadic(-2, 2);
     const PHQuintic<double> dip({x0, y0}, {c, -q}, {c, 0}, {c, q});  // least y = y0 - c q / 2 at t = 1/2
@@ -172,16 +175,53 @@ std::vector<SeparationCase> separation_cases(int family) {
   return out;
 }
 
-void BM_SeparationExactFallback(benchmark::State& state) {
-  const auto cases = separation_cases(static_cast<int>(state.range(0)));
+// Spatial pairs, families as above: 0, a curve peaking at t = 1/2 (a = c, ax = e,
+// ay = q (2t - 1), az = 0: z(1/2) = z0 + c q / 2) and its mirror (ax, a, 0, ay) in a horizontal
+// plane touching it from above; 1, a straight flight over the peak at twice its speed, from
+// x(1/2) - 2 s(1/2) = x0 - (c^2 + e^2) / 2 - q^2 / 2; 2, random pairs.
+std::vector<SeparationCase<SpatialPHQuintic<double>>> spatial_cases(int family) {
+  using Q = Quaternion<double>;
+  using Curve = SpatialPHQuintic<double>;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto dyadic = [&](double lo, double hi) { return std::ldexp(std::round(std::ldexp(lo + (hi - lo) * u(rng), 5)), -5); };
+  std::vector<SeparationCase<Curve>> out;
+  for (int i = 0; i < 16; ++i) {
+    const double c = dyadic(0.5, 1.25), e = dyadic(-0.5, 0.5), q = dyadic(0.1, 0.75), x0 = dyadic(-2, 2), y0 = dyadic(-2, 2),
+                 z0 = dyadic(0, 2), d = dyadic(0.25, 1);
+    const Curve peak({x0, y0, z0}, Q(c, e, -q, 0), Q(c, e, 0, 0), Q(c, e, q, 0));
+    if (family == 0) {
+      const Curve mirror({x0, y0, z0 + c * q + d}, Q(e, c, 0, -q), Q(e, c, 0, 0), Q(e, c, 0, q));
+      out.push_back({peak, mirror, d, d - 1e-6, {1, 1}});
+    } else if (family == 1) {
+      const Curve line({x0 - (c * c + e * e) / 2 - q * q / 2, y0 - e * q / 2, z0 + c * q / 2 + d}, Q(2, 0, 0, 0), Q(2, 0, 0, 0),
+                       Q(2, 0, 0, 0));
+      out.push_back({line, peak, d, d - 1e-6, {2, 1}});
+    } else {
+      std::uniform_real_distribution<double> w(-2, 2);
+      const auto quaternion = [&] { return Q(w(rng), w(rng), w(rng), w(rng)); };
+      const Curve a({w(rng), w(rng), w(rng)}, quaternion(), quaternion(), quaternion());
+      const Curve b({a.start().x + 0.75 * w(rng), a.start().y + 0.75 * w(rng), a.start().z + 0.75 * w(rng)}, quaternion(),
+                    quaternion(), quaternion());
+      const SeparationCertificate r = certify_spatial_separation(std::span(&a, 1), std::span(&b, 1), 0, 1e-12);
+      if (r.lower < 1e-3) continue;
+      out.push_back({a, b, 0.5 * (r.lower + r.upper), r.lower - 1e-6, {1, 1}});
+    }
+  }
+  return out;
+}
+
+// Each case decided near its minimum (timed as the fallback) and below it (intervals alone).
+template <class Curve, class Certify>
+void measure_exact_fallback(benchmark::State& state, const std::vector<SeparationCase<Curve>>& cases, const Certify& certify) {
   double fallback = 0, intervals = 0;
   long exact = 0, pairs = 0;
   for (auto _ : state) {
-    for (const SeparationCase& c : cases) {
+    for (const SeparationCase<Curve>& c : cases) {
       const double t0 = bench::cpu_seconds();
-      const SeparationCertificate near = certify_separation(c.a, c.b, c.on_minimum, 1e-9, c.speeds);
+      const SeparationCertificate near = certify(c.a, c.b, c.on_minimum, c.speeds);
       const double t1 = bench::cpu_seconds();
-      const SeparationCertificate clear = certify_separation(c.a, c.b, c.below, 1e-9, c.speeds);
+      const SeparationCertificate clear = certify(c.a, c.b, c.below, c.speeds);
       const double t2 = bench::cpu_seconds();
       if (!(near.certified || near.witness_time) || !clear.certified) state.SkipWithError("a case is undecided or not separated");
       fallback += t1 - t0;
@@ -195,6 +235,22 @@ void BM_SeparationExactFallback(benchmark::State& state) {
   state.counters["ratio"] = fallback / intervals;
   state.counters["exact_share"] = double(exact) / pairs;
 }
+
+void BM_SeparationExactFallback(benchmark::State& state) {
+  measure_exact_fallback(state, separation_cases(static_cast<int>(state.range(0))),
+                         [](const PHQuintic<double>& a, const PHQuintic<double>& b, double required, SeparationSpeeds speeds) {
+                           return certify_separation(a, b, required, 1e-9, speeds);
+                         });
+}
 BENCHMARK(BM_SeparationExactFallback)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_SpatialSeparationExactFallback(benchmark::State& state) {
+  using Curve = SpatialPHQuintic<double>;
+  measure_exact_fallback(state, spatial_cases(static_cast<int>(state.range(0))),
+                         [](const Curve& a, const Curve& b, double required, SeparationSpeeds speeds) {
+                           return certify_spatial_separation(std::span(&a, 1), std::span(&b, 1), required, 1e-9, speeds);
+                         });
+}
+BENCHMARK(BM_SpatialSeparationExactFallback)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -30,8 +30,8 @@ target_compile_options(phplan_kernel PUBLIC -frounding-math)
 target_compile_features(phplan_kernel PUBLIC cxx_std_20)
 install(TARGETS phplan_kernel EXPORT phplanTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The public surface (docs/library.md). real_roots.h, nonnegativity.h, curve_piece.h, offset.h,
-# curvature_limit.h, chain_combine.h, zone_distance.h and clearance_search.h are internals of
-# the certificates and stay private.
+# curvature_limit.h, chain_combine.h, zone_distance.h, clearance_search.h, separation_search.h and
+# separation_exact.h are internals of the certificates and stay private.
 phplan_public_headers(number.h bernstein.h ph_quintic.h zone.h hermite.h measures.h dubins.h certificates.h ph_chain.h
                       spatial_ph_quintic.h spatial_certificates.h spatial_hermite.h spatial_chain.h prism.h
                       spatial_clearance.h spatial_separation.h)

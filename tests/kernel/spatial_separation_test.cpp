@@ -1,7 +1,7 @@
 // 3D separation at equal time on paths whose closest approach is known exactly: translated
 // copies with a vertical offset (decided exactly), straight paths crossing at different
-// altitudes (at equal and unequal speeds, and nearly meeting), and level planar paths (the
-// planar certificate as reference).
+// altitudes (at equal and unequal speeds, and nearly meeting), exact touches (decided by the
+// exact fallback), and level planar paths (the planar certificate as reference).
 #include "certificates.h"
 #include "spatial_separation.h"
 
@@ -74,6 +74,35 @@ TEST(SpatialSeparation, NearlyMeetingAboveEachOther) {
   const SeparationCertificate refuted = certify_spatial_separation(a, b, 0x1p-19);
   EXPECT_FALSE(refuted.certified);
   EXPECT_TRUE(refuted.witness_time);
+}
+
+TEST(SpatialSeparation, TouchesAreDecidedExactly) {
+  // The crossing above, asked exactly its minimum 3 (at tau = 4), then just above it.
+  const Path a{east({0, 0, 0})}, b{north({4, -4, 3})};
+  const SeparationCertificate touch = certify_spatial_separation(a, b, 3.0);
+  EXPECT_TRUE(touch.certified);
+  expect_encloses(touch, 3.0);
+  const SeparationCertificate above = certify_spatial_separation(a, b, std::nextafter(3.0, 4.0));
+  EXPECT_FALSE(above.certified);
+  ASSERT_TRUE(above.witness_time);
+  EXPECT_NEAR(*above.witness_time, 4.0, 1e-6);
+  // A curve peaking at t = 1/2 (A = 1 + i/2 + (t - 1/2) j: z' = -(2t - 1), z(1/2) = 1/4) and
+  // its mirror image in a horizontal plane (the preimage (ax, a, az, ay)) started 1/2 + 3/4
+  // higher: b - a is vertical, z_b - z_a = 3/4 + 2 (1/4 - z_a(t)), exactly 3/4 at the peak. A
+  // touch of a curved flight: only the exact fallback decides it.
+  const SpatialPHQuintic<double> peak({0, 0, 0}, Q(1, 0.5, -0.5, 0), Q(1, 0.5, 0, 0), Q(1, 0.5, 0.5, 0));
+  const SpatialPHQuintic<double> mirror({0, 0, 1.25}, Q(0.5, 1, 0, -0.5), Q(0.5, 1, 0, 0), Q(0.5, 1, 0, 0.5));
+  const Path low{peak}, high{mirror};
+  const SeparationCertificate curved = certify_spatial_separation(low, high, 0.75);
+  EXPECT_TRUE(curved.certified);
+  EXPECT_TRUE(curved.exact_fallback);
+  expect_encloses(curved, 0.75);
+  const SeparationCertificate closer = certify_spatial_separation(low, high, std::nextafter(0.75, 1.0));
+  EXPECT_FALSE(closer.certified);
+  EXPECT_TRUE(closer.exact_fallback);
+  ASSERT_TRUE(closer.witness_time);
+  // At unit speed the peak is passed at tau = s(1/2) = (1 + 1/4) / 2 + 1/4 / 6 = 2/3.
+  EXPECT_NEAR(*closer.witness_time, 2.0 / 3.0, 1e-6);
 }
 
 TEST(SpatialSeparation, LevelPathsAgreeWithThePlanarCertificate) {

@@ -11,6 +11,7 @@ phplan_test(oracle_tests
   test_oracle_chains.cpp
   mp_spatial_oracle.cpp
   test_oracle_spatial.cpp
+  test_oracle_spatial_separation_exact.cpp
   LIBS phplan_kernel PkgConfig::MPFR)
 # GCC 12 reports a false -Wrestrict inside libstdc++'s std::string code inlined here (GCC bug 105329).
 target_compile_options(oracle_tests PRIVATE -Wno-restrict)

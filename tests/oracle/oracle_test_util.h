@@ -352,6 +352,28 @@ inline Zone random_zone(Rng& g, Complex<double> c, double R) {
   }
 }
 
+// Roots in (0, 1) of c0 (1 - t)^2 + 2 c1 t (1 - t) + c2 t^2 (a quadratic in Bernstein form),
+// solved in MPFR: the near-tangent separation families place their extremes with it.
+inline std::vector<Mp> quadratic_roots_in_unit(double c0, double c1, double c2) {
+  const Mp a = Mp(c0) - Mp(2) * Mp(c1) + Mp(c2), b = Mp(2) * (Mp(c1) - Mp(c0)), c(c0);
+  std::vector<Mp> roots;
+  if (a == Mp(0)) {
+    if (!(b == Mp(0))) roots.push_back(-c / b);
+  } else {
+    const Mp disc = b * b - Mp(4) * a * c;
+    if (disc >= Mp(0)) {
+      const Mp s = sqrt(disc);
+      roots.push_back((-b + s) / (Mp(2) * a));
+      roots.push_back((-b - s) / (Mp(2) * a));
+    }
+  }
+  std::vector<Mp> inside;
+  for (const Mp& t : roots)
+    if (t > Mp(0) && t < Mp(1)) inside.push_back(t);
+  return inside;
+}
+// A gap of 1e-12 .. 1e-6 between a minimum and its requirement, either sign.
+inline double random_gap(Rng& g, int i) { return (i % 2 == 0 ? 1 : -1) * std::pow(10.0, g.uniform(-12, -6)); }
 inline Mp mp_from_rational(const mpq_class& q) { return Mp(q); }
 inline bool rel_close(const Mp& got, const Mp& want, double rel, double abs_floor = 0) {
   return abs(got - want) <= Mp(rel) * abs(want) + Mp(abs_floor);

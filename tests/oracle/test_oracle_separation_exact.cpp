@@ -55,26 +55,6 @@ void check_decision(Tally& tally, const std::string& tag, const PHQuintic<double
   }
 }
 
-// Roots in (0, 1) of c0 (1 - t)^2 + 2 c1 t (1 - t) + c2 t^2.
-std::vector<Mp> quadratic_roots_in_unit(double c0, double c1, double c2) {
-  const Mp a = Mp(c0) - Mp(2) * Mp(c1) + Mp(c2), b = Mp(2) * (Mp(c1) - Mp(c0)), c(c0);
-  std::vector<Mp> roots;
-  if (a == Mp(0)) {
-    if (!(b == Mp(0))) roots.push_back(-c / b);
-  } else {
-    const Mp disc = b * b - Mp(4) * a * c;
-    if (disc >= Mp(0)) {
-      const Mp s = sqrt(disc);
-      roots.push_back((-b + s) / (Mp(2) * a));
-      roots.push_back((-b - s) / (Mp(2) * a));
-    }
-  }
-  std::vector<Mp> inside;
-  for (const Mp& t : roots)
-    if (t > Mp(0) && t < Mp(1)) inside.push_back(t);
-  return inside;
-}
-
 // min over [0, 1] of y(t) for the curve (y' = 2 u v).
 Mp least_height(const PHQuintic<double>& a, const OracleCurve& oa) {
   const auto& w = a.preimage();
@@ -88,9 +68,6 @@ PHQuintic<double> mirrored(const PHQuintic<double>& a, double start_y) {
   const auto& w = a.preimage();
   return PHQuintic<double>({a.start().re, start_y}, {w[0].re, -w[0].im}, {w[1].re, -w[1].im}, {w[2].re, -w[2].im});
 }
-
-// A gap of 1e-12 .. 1e-6, either sign.
-double random_gap(Rng& g, int i) { return (i % 2 == 0 ? 1 : -1) * std::pow(10.0, g.uniform(-12, -6)); }
 
 }  // namespace
 
