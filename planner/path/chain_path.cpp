@@ -159,18 +159,21 @@ ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double rad
     for (std::size_t v = 0; v < vars.count(); ++v) {
       if (!vars.movable(v)) continue;
       for (double sign : {1.0, -1.0}) {
-        ++fits;
-        std::vector<Knot> knots = chain.knots;
-        vars.move(knots, v, sign * h);
-        const auto next = fit_chain(std::move(knots), kappa_limit, &chain);
-        if (!next) continue;
-        const double e = total_excess(*next, excess);
-        if (e < current || (e == 0 && current == 0 && objective(*next) < objective(chain))) {
+        // A move that improves is repeated at twice the step while it still does (the
+        // excess often falls a long way along one variable: small steps alone crawl there).
+        for (double step = h; fits < limits.fits; step *= 2) {
+          ++fits;
+          std::vector<Knot> knots = chain.knots;
+          vars.move(knots, v, sign * step);
+          const auto next = fit_chain(std::move(knots), kappa_limit, &chain);
+          if (!next) break;
+          const double e = total_excess(*next, excess);
+          if (!(e < current || (e == 0 && current == 0 && objective(*next) < objective(chain)))) break;
           chain = *next;
           current = e;
           improved = true;
-          break;
         }
+        if (improved) break;
       }
     }
     if (!improved) h /= 2;

@@ -41,6 +41,9 @@ constexpr double kSkeletonInflation = 1.05;
 // A route's corners closer than this many turn radii to the next, turning at most kWrapTurn in
 // all, wrap round one zone: one via pose (route_search.h, via_poses).
 constexpr double kWrapSpacing = 2, kWrapTurn = std::numbers::pi / 3;
+// Via poses move along their normals by at most kViaReach turn radii towards a clearance of
+// d_s + kViaRoom turn radii (centre_via_poses).
+constexpr double kViaReach = 0.5, kViaRoom = 0.2;
 // Skeletons a quick chain search tries (direct ones only), and the chains its refinements fit
 // at most.
 constexpr std::size_t kQuickSkeletons = 2;
@@ -63,6 +66,39 @@ constexpr double kWidening = 1.02;
 constexpr int kWideningSteps = 20;
 
 // The start, the route's corners as via poses, the goal.
+// Each via pose (not the ends) moved along its normal, within `reach`, to where the clearance
+// estimate is largest, capped at `enough` (the smallest such move): a route hugs a zone at
+// its search clearance, and in a gap as narrow as the margin allows a chain through that
+// corner has no room to bend; the gap's middle gives it room. The walk goes out from the
+// corner each way only while the clearance does not fall below the corner's (it stays in the
+// corner's free region).
+void centre_via_poses(std::vector<Pose>& poses, const ZoneIndex& zones, double reach, double enough) {
+  constexpr int kSteps = 16;
+  for (std::size_t k = 1; k + 1 < poses.size(); ++k) {
+    Pose& pose = poses[k];
+    const Complex<double> at{pose.x, pose.y}, normal{-std::sin(pose.heading), std::cos(pose.heading)};
+    const std::vector<int> near =
+        zones.near({pose.x - reach, pose.y - reach, pose.x + reach, pose.y + reach}, enough);
+    const auto clearance = [&](double offset) {
+      double least = enough;
+      for (int z : near) least = std::min(least, signed_distance_estimate(at + offset * normal, zones.zones()[z]));
+      return least;
+    };
+    const double here = clearance(0);
+    double best = here, best_offset = 0;
+    bool open[2] = {true, true};  // each side's walk, until the clearance falls below the corner's
+    for (int i = 1; i <= kSteps && best < enough; ++i)
+      for (int side = 0; side < 2; ++side) {
+        if (!open[side]) continue;
+        const double offset = (side == 0 ? 1 : -1) * reach * i / kSteps, c = clearance(offset);
+        if (c < here) open[side] = false;
+        else if (c > best) best = c, best_offset = offset;
+      }
+    pose.x += best_offset * normal.re;
+    pose.y += best_offset * normal.im;
+  }
+}
+
 // merge_spacing, merge_turn: as via_poses (0: a pose at every corner).
 std::vector<Pose> route_poses(const Route& route, const Pose& from, const Pose& to, double merge_spacing = 0,
                               double merge_turn = 0) {
@@ -208,8 +244,11 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
         const std::size_t index = route_lengths.size();
         route_lengths.push_back(r.length);
         routes.push_back({route_poses(r, from, to, kWrapSpacing * rho, kWrapTurn), index});
-        if (std::vector<Pose> every = route_poses(r, from, to); every.size() != routes.back().poses.size())
+        centre_via_poses(routes.back().poses, zones_, kViaReach * rho, spec_.safety_margin + kViaRoom * rho);
+        if (std::vector<Pose> every = route_poses(r, from, to); every.size() != routes.back().poses.size()) {
+          centre_via_poses(every, zones_, kViaReach * rho, spec_.safety_margin + kViaRoom * rho);
           routes.push_back({std::move(every), index});
+        }
       }
   }
   // Skeletons in the order they tend to give short chains (the routes around zones first, then
@@ -256,8 +295,9 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
     if (!chain) continue;
     // The estimates' margin below the bounds, widened once when the certificates disagree.
     for (double margin : {kRefineMargin, 10 * kRefineMargin}) {
-      chain = refine_chain(*chain, kappa_max(), rho, [&](const PHQuintic<double>& s) { return segment_excess(s, margin); },
-                           std::nullopt, {.fits = search == ChainSearch::quick ? kQuickRefineFits : RefineLimits{}.fits});
+      const SegmentExcess excess = [&](const PHQuintic<double>& s) { return segment_excess(s, margin); };
+      const RefineLimits limits{.fits = search == ChainSearch::quick ? kQuickRefineFits : RefineLimits{}.fits};
+      chain = refine_chain(*chain, kappa_max(), rho, excess, std::nullopt, limits);
       if (auto c = certified_chain(*chain)) {
         // A route's variants end at a chain that follows it closely (one far longer than the
         // route has cut no corner and missed a turn the next variant may make).
@@ -265,6 +305,7 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
         if (!best || c->length < best->length) best = std::move(c);
         break;
       }
+      if (total_chain_excess(*chain, excess) > 0) break;  // a wider margin cannot help
     }
   }
   return best;
@@ -401,7 +442,9 @@ std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double t
   // target and solved to it.
   for (const Route& r : routes_around_zones().routes) {
     if (r.corners.empty() || r.length > target) continue;
-    const auto knots = route_knots(route_poses(r, from, to, kWrapSpacing * rho, kWrapTurn), radius);
+    std::vector<Pose> poses = route_poses(r, from, to, kWrapSpacing * rho, kWrapTurn);
+    centre_via_poses(poses, zones_, kViaReach * rho, spec_.safety_margin + kViaRoom * rho);
+    const auto knots = route_knots(poses, radius);
     const auto chain = knots ? fit_chain(*knots, kappa_max()) : std::nullopt;
     if (chain && keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
   }

@@ -2,6 +2,7 @@
 // solvable by their known solutions (phplan verify's checks, recomputed from the exact curves),
 // every UAV's straight line is blocked by a zone, and the fleet's lengths need stretching.
 #include "cluttered_fleet.h"
+#include "plan.h"
 #include "verify.h"
 
 #include <gtest/gtest.h>
@@ -65,6 +66,24 @@ TEST(ClutteredFleet, SampledCasesVerifyAfterAJsonRoundTrip) {
 TEST(ClutteredFleet, SameSeedSameCase) {
   EXPECT_EQ(scenario_json(cluttered_fleet(5).scenario).dump(), scenario_json(cluttered_fleet(5).scenario).dump());
   EXPECT_NE(scenario_json(cluttered_fleet(5).scenario).dump(), scenario_json(cluttered_fleet(6).scenario).dump());
+}
+
+
+// UAVs whose gaps are as narrow as the margin allows (d_s + 0.05..0.2 either side of the known
+// path) and whose routes start against their headings: each planned alone is certified and
+// verified, no longer than 1.02 times its known chain (which a shorter route may beat).
+TEST(ClutteredFleet, LoneUavsThreadTheirGapsNearTheKnownChainsLength) {
+  for (const auto& [seed, uav] : {std::pair{12u, 1u}, {9u, 1u}, {8u, 1u}}) {
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", uav " + std::to_string(uav));
+    const ClutteredCase c = cluttered_fleet(seed);
+    Scenario alone = c.scenario;
+    alone.uavs = {c.scenario.uavs[uav]};
+    const PlanReport plan = plan_scenario(alone, {});
+    ASSERT_EQ(plan.status, "solved") << plan.reason.value_or("");
+    const Verification v = verify_report(alone, plan);
+    EXPECT_TRUE(v.ok()) << (v.failures.empty() ? "" : v.failures.front());
+    EXPECT_LE(*plan.common_length, 1.02 * c.common_length);
+  }
 }
 
 }  // namespace
