@@ -158,6 +158,7 @@ ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double rad
     bool improved = false;
     for (std::size_t v = 0; v < vars.count(); ++v) {
       if (!vars.movable(v)) continue;
+      bool moved = false;  // this variable, this sweep
       for (double sign : {1.0, -1.0}) {
         // A move that improves is repeated at twice the step while it still does (the
         // excess often falls a long way along one variable: small steps alone crawl there).
@@ -171,9 +172,9 @@ ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double rad
           if (!(e < current || (e == 0 && current == 0 && objective(*next) < objective(chain)))) break;
           chain = *next;
           current = e;
-          improved = true;
+          improved = moved = true;
         }
-        if (improved) break;
+        if (moved) break;
       }
     }
     if (!improved) h /= 2;

@@ -362,8 +362,8 @@ std::vector<Pose> via_poses(const Route& route, const Complex<double>& start, co
     return std::abs(std::atan2(in.re * out.im - in.im * out.re, in.re * out.re + in.im * out.im));
   };
   std::vector<Pose> out;
-  // Runs of corners closer than merge_spacing to the next one (a wrap round one zone, its
-  // inflation's polygon), each turning at most merge_turn, become one pose: the middle of the
+  // Runs of corners each closer than merge_spacing to the next (a wrap round one zone, its
+  // inflation's polygon), turning at most merge_turn in all, become one pose: the middle of the
   // run's polyline, heading along it there (tangent to the inflation, whose polygon
   // circumscribes it).
   for (std::size_t first = 1; first + 1 < points.size();) {
