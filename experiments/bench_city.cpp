@@ -4,11 +4,14 @@
 // UAV is planned alone (planner/plan.h, optimal mode) at every M: its status and CPU time, the
 // median time per UAV at each M and the log-log slope of that median in M (target <= 0.5);
 // with --fleet the whole fleet (separation 1) is planned at the largest M too. Every solved plan
-// is re-verified (planner/verify).
+// is re-verified (planner/verify). With --write DIR each M's scenario is written to
+// DIR/city-M.json too, to replay a UAV with `phplan plan`.
 //
-//   bench_city [--uavs N] [--fleet] [M...]     (defaults: 32 UAVs, M = 200 2000)
+//   bench_city [--uavs N] [--fleet] [--write DIR] [M...]     (defaults: 32 UAVs, M = 200 2000)
 #include "cpu_time.h"
 #include "plan.h"
+#include "report.h"
+#include "scenario_json.h"
 #include "verify.h"
 
 #include <algorithm>
@@ -100,10 +103,12 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   int uavs = 32;
   bool fleet = false;
+  std::string write_dir;
   std::vector<int> counts;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--uavs") && i + 1 < argc) uavs = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--fleet")) fleet = true;
+    else if (!std::strcmp(argv[i], "--write") && i + 1 < argc) write_dir = argv[++i];
     else counts.push_back(std::atoi(argv[i]));
   }
   if (counts.empty()) counts = {200, 2000};
@@ -112,6 +117,7 @@ int main(int argc, char** argv) {
   std::vector<int> solved_counts;
   for (int m : counts) {
     const Scenario s = city(uavs, all_zones, m);
+    if (!write_dir.empty()) write_json_file_atomically(write_dir + "/" + s.name + ".json", bench::scenario_json(s));
     std::vector<double> seconds;
     int solved = 0, unsound = 0;
     for (const UavSpec& u : s.uavs) {

@@ -75,9 +75,13 @@ class PHQuintic {
     return T(2) * (u * v.derivative() - u.derivative() * v);
   }
 
+  // de Casteljau on the control points (the coordinates' own arithmetic, without their vectors).
   C point(const T& t) const {
-    const auto [x, y] = coordinates();
-    return {x(t), y(t)};
+    std::array<C, 6> b = control_points();
+    const T s = T(1) - t;
+    for (int r = 1; r <= 5; ++r)
+      for (int i = 0; i + r <= 5; ++i) b[i] = s * b[i] + t * b[i + 1];
+    return b[0];
   }
   C hodograph_at(const T& t) const {
     const C w = preimage_at(t);

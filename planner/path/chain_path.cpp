@@ -95,7 +95,10 @@ std::optional<std::vector<Knot>> route_knots(std::span<const Pose> poses, double
   return knots;
 }
 
-std::optional<ChainCandidate> fit_chain(std::vector<Knot> knots, double kappa_limit, const ChainCandidate* warm) {
+namespace {
+
+// fit_chain on the knots as given.
+std::optional<ChainCandidate> fit_chain_segments(std::vector<Knot> knots, double kappa_limit, const ChainCandidate* warm) {
   ChainCandidate out;
   const bool warm_fits = warm && warm->knots.size() == knots.size();
   for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
@@ -117,6 +120,45 @@ std::optional<ChainCandidate> fit_chain(std::vector<Knot> knots, double kappa_li
   out.knots = std::move(knots);
   out.length = round_to_nearest(chain_length(out.segments));
   if (!std::isfinite(out.length)) return std::nullopt;
+  return out;
+}
+
+double chain_bend(const ChainCandidate& c) {
+  double bend = 0;
+  for (const auto& s : c.segments) bend = std::max(bend, max_abs_curvature_estimate(s, nullptr, 0, 1, kKappaSamples));
+  return bend;
+}
+
+// The knots with each curvature 0 (a straight's middle, an arc too short for a joint) replaced by
+// the mean of the curvatures the plain G1 quintics of its two legs (least energy, the speeds of
+// the knots' distance) have there: on long near-straight legs the G2 solutions lie near those,
+// while two curvatures 0 admit only a straight quintic (or a cusp).
+std::vector<Knot> g1_curvature_knots(std::vector<Knot> knots) {
+  std::vector<double> sum(knots.size(), 0.0);
+  std::vector<int> count(knots.size(), 0);
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const Pose& a = knots[i].pose;
+    const Pose& b = knots[i + 1].pose;
+    const double natural = std::hypot(b.x - a.x, b.y - a.y);
+    const PHQuintic<double> g1 = hermite_least_energy(pose_hermite(a, b, natural, natural));
+    sum[i] += g1.curvature(0.0), ++count[i];
+    sum[i + 1] += g1.curvature(1.0), ++count[i + 1];
+  }
+  for (std::size_t i = 0; i < knots.size(); ++i)
+    if (knots[i].kappa == 0 && std::isfinite(sum[i])) knots[i].kappa = sum[i] / count[i];
+  return knots;
+}
+
+}  // namespace
+
+std::optional<ChainCandidate> fit_chain(std::vector<Knot> knots, double kappa_limit, const ChainCandidate* warm) {
+  if (warm && warm->knots.size() == knots.size()) return fit_chain_segments(std::move(knots), kappa_limit, warm);
+  // A cold fit that bends beyond the bound is tried again from the G1 curvatures; the one that
+  // bends less is kept.
+  std::optional<ChainCandidate> out = fit_chain_segments(knots, kappa_limit, nullptr);
+  if (out && chain_bend(*out) <= kappa_limit) return out;
+  std::optional<ChainCandidate> other = fit_chain_segments(g1_curvature_knots(std::move(knots)), kappa_limit, nullptr);
+  if (other && (!out || chain_bend(*other) < chain_bend(*out))) return other;
   return out;
 }
 

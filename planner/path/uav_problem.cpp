@@ -25,7 +25,9 @@ UavProblem::UavProblem(const UavSpec& spec, const ZoneIndex& zones, std::string 
 namespace {
 
 // Samples of the max |kappa| estimate and of the clearance in a chain's refinement.
-constexpr int kChainKappaSamples = 64, kChainClearanceSamples = 48;
+constexpr int kChainKappaSamples = 64, kChainClearanceSamples = 48, kChainClearanceMaxSamples = 4096;
+constexpr double kChainClearanceSpacing = 0.1;
+constexpr int kChainClearanceRun = 16;
 // A via route keeps this many turn radii beyond the safety margin from the zones (the chain
 // cuts the route's corners).
 constexpr double kRouteRoom = 0.1;
@@ -171,13 +173,26 @@ double UavProblem::segment_excess(const PHQuintic<double>& segment, double margi
   const double rho = spec_.min_turn_radius;
   const double bending = std::max(0.0, max_abs_curvature_estimate(segment, nullptr, 0, 1, kChainKappaSamples) * rho - (1 - margin));
   const double wanted = spec_.safety_margin + margin * rho;
-  const std::vector<int> near = zones_.near(curve_box(segment), wanted);
-  if (near.empty()) return bending;
-  // Sampled: a search objective, cheap enough for every move of the refinement.
+  if (zones_.near(curve_box(segment), wanted).empty()) return bending;
+  // Sampled: a search objective, cheap enough for every move of the refinement. At least
+  // kChainClearanceSamples, and at most kChainClearanceSpacing rho apart in arc length on average
+  // (a long leg sampled sparsely misses small zones); each run of kChainClearanceRun samples is
+  // measured only to the zones near its points' box (grown by its largest gap between samples).
+  const int samples = static_cast<int>(std::clamp(std::ceil(segment.arc_length() / (kChainClearanceSpacing * rho)),
+                                                  double(kChainClearanceSamples), double(kChainClearanceMaxSamples)));
+  std::vector<Complex<double>> points(samples + 1);
+  for (int i = 0; i <= samples; ++i) points[i] = segment.point(static_cast<double>(i) / samples);
   double least = INFINITY;
-  for (int i = 0; i <= kChainClearanceSamples; ++i) {
-    const Complex<double> p = segment.point(static_cast<double>(i) / kChainClearanceSamples);
-    for (int k : near) least = std::min(least, signed_distance_estimate(p, zones_.zones()[k]));
+  for (int first = 0; first < samples; first += kChainClearanceRun) {
+    const int last = std::min(samples, first + kChainClearanceRun);
+    std::array<double, 4> box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    double gap = 0;
+    for (int i = first; i <= last; ++i) {
+      box = {std::min(box[0], points[i].re), std::min(box[1], points[i].im), std::max(box[2], points[i].re), std::max(box[3], points[i].im)};
+      if (i > first) gap = std::max(gap, std::hypot(points[i].re - points[i - 1].re, points[i].im - points[i - 1].im));
+    }
+    for (int k : zones_.near(box, wanted + gap))
+      for (int i = first; i <= last; ++i) least = std::min(least, signed_distance_estimate(points[i], zones_.zones()[k]));
   }
   return bending + std::max(0.0, wanted - least) / rho;
 }

@@ -189,30 +189,56 @@ double signed_distance_estimate(const Complex<double>& p, const Zone& zone) {
 }
 
 
-RouteSearch search_routes(const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
-                          double clearance, int count, const std::optional<RouteTurns>& turns) {
+namespace {
+
+// The zone's box grown by the clearance: a segment whose box misses it keeps the clearance.
+std::array<double, 4> grown_box(const Zone& z, double clearance) {
+  std::array<double, 4> b{INFINITY, INFINITY, -INFINITY, -INFINITY};
+  const auto grow = [&](const P& p, double r) {
+    b = {std::min(b[0], p.re - r), std::min(b[1], p.im - r), std::max(b[2], p.re + r), std::max(b[3], p.im + r)};
+  };
+  if (const auto* d = std::get_if<DiscZone>(&z)) grow(d->center, d->radius + clearance);
+  else
+    for (const P& v : std::get<PolygonZone>(z).vertices) grow(v, clearance);
+  return b;
+}
+
+bool box_meets(const std::array<double, 4>& box, const P& a, const P& b) {
+  return !(std::max(a.re, b.re) < box[0] || std::min(a.re, b.re) > box[2] || std::max(a.im, b.im) < box[1] ||
+           std::min(a.im, b.im) > box[3]);
+}
+
+// Where a zone kept `clearance` and its graph nodes can come no nearer: a lower bound of
+// |p - start| + |p - goal| over its points p grown by the clearance circumscribed (its bounding
+// circle's centre c and radius R give |c - start| + |c - goal| - 2 R). A path of length L lies
+// where the sum is at most L (the ellipse of foci start and goal).
+double least_focal_sum(const Zone& zone, const P& start, const P& goal, double clearance) {
+  P c;
+  double r = 0;
+  if (const auto* d = std::get_if<DiscZone>(&zone)) {
+    c = d->center, r = d->radius;
+  } else {
+    const auto& v = std::get<PolygonZone>(zone).vertices;
+    for (const P& p : v) c = c + p;
+    c = c / static_cast<double>(v.size());
+    for (const P& p : v) r = std::max(r, length(p - c));
+  }
+  return length(c - start) + length(c - goal) - 2 * (r + clearance / std::cos(std::numbers::pi / kDiscSides));
+}
+
+// search_routes among the zones `among` (indices into `zones`; the others are taken as absent),
+// signatures over all of `zones`.
+RouteSearch search_among(const P& start, const P& goal, std::span<const Zone> all_zones, const std::vector<int>& among,
+                         double clearance, int count, const std::optional<RouteTurns>& turns) {
+  std::vector<Zone> zones;
+  for (int z : among) zones.push_back(all_zones[z]);
   const LegCost leg{start, goal, turns};
   const double tested = clearance * (1 - kTangentSlack);
-  // Each zone's box grown by the clearance: a segment whose box misses it keeps the clearance.
   std::vector<std::array<double, 4>> boxes;
-  for (const Zone& z : zones) {
-    std::array<double, 4> b{INFINITY, INFINITY, -INFINITY, -INFINITY};
-    const auto grow = [&](const P& p, double r) {
-      b = {std::min(b[0], p.re - r), std::min(b[1], p.im - r), std::max(b[2], p.re + r), std::max(b[3], p.im + r)};
-    };
-    if (const auto* d = std::get_if<DiscZone>(&z)) grow(d->center, d->radius + clearance);
-    else
-      for (const P& v : std::get<PolygonZone>(z).vertices) grow(v, clearance);
-    boxes.push_back(b);
-  }
+  for (const Zone& z : zones) boxes.push_back(grown_box(z, clearance));
   const auto clear_of_all = [&](const P& a, const P& b) {
-    for (std::size_t z = 0; z < zones.size(); ++z) {
-      const auto& box = boxes[z];
-      if (std::max(a.re, b.re) < box[0] || std::min(a.re, b.re) > box[2] || std::max(a.im, b.im) < box[1] ||
-          std::min(a.im, b.im) > box[3])
-        continue;
-      if (!keeps_clear(a, b, zones[z], tested)) return false;
-    }
+    for (std::size_t z = 0; z < zones.size(); ++z)
+      if (box_meets(boxes[z], a, b) && !keeps_clear(a, b, zones[z], tested)) return false;
     return true;
   };
   std::vector<Node> nodes{{start, -1}, {goal, -1}};
@@ -225,7 +251,7 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
     if (s < 0) s = clear_of_all(nodes[i].at, nodes[j].at) ? 1 : 0;
     return s == 1;
   };
-  const RayFrame frame(start, goal, zones);
+  const RayFrame frame(start, goal, all_zones);
 
   struct Label {
     double g;
@@ -249,7 +275,7 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
   while (!open.empty() && static_cast<int>(out.routes.size()) < count && static_cast<long>(settled.size()) < kMaxSettled) {
     const Label label = std::get<2>(open.top());
     open.pop();
-    std::vector<int> signature(zones.size(), 0);
+    std::vector<int> signature(all_zones.size(), 0);
     if (label.parent >= 0) {
       signature = settled[label.parent].signature;
       frame.add_crossings(nodes[settled[label.parent].label.node].at, nodes[label.node].at, signature);
@@ -309,8 +335,54 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
     }
   }
   for (int z = 0; z < static_cast<int>(zones.size()); ++z)
-    if (closing[z]) out.closing_zones.push_back(z);
+    if (closing[z]) out.closing_zones.push_back(among[z]);
   return out;
+}
+
+}  // namespace
+
+RouteSearch search_routes(const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
+                          double clearance, int count, const std::optional<RouteTurns>& turns) {
+  // Zones join the search as its routes meet them (first those across the straight line), then
+  // every zone that reaches into the ellipse holding all paths no longer than the count-th route
+  // (every zone when fewer routes are found), until neither adds one: then every route of length
+  // up to the count-th lies among the zones searched and keeps the clearance from the others, so
+  // the routes are those the search among all zones finds (their classes are signed over all
+  // zones); and a way closed among fewer zones is closed among all.
+  const double tested = clearance * (1 - kTangentSlack);
+  std::vector<std::array<double, 4>> boxes;
+  for (const Zone& z : zones) boxes.push_back(grown_box(z, clearance));
+  std::vector<bool> in(zones.size(), false);
+  std::vector<int> among;
+  const auto add_if = [&](auto&& joins) {
+    bool added = false;
+    for (std::size_t z = 0; z < zones.size(); ++z)
+      if (!in[z] && joins(z)) {
+        in[z] = true;
+        among.push_back(static_cast<int>(z));
+        added = true;
+      }
+    return added;
+  };
+  const auto add_meeting = [&](const P& a, const P& b) {
+    return add_if([&](std::size_t z) { return box_meets(boxes[z], a, b) && !keeps_clear(a, b, zones[z], tested); });
+  };
+  add_meeting(start, goal);
+  for (;;) {
+    std::sort(among.begin(), among.end());
+    RouteSearch found = search_among(start, goal, zones, among, clearance, count, turns);
+    bool added = false;
+    for (const Route& r : found.routes) {
+      P from = start;
+      for (const P& corner : r.corners) added = add_meeting(from, corner) || added, from = corner;
+      added = add_meeting(from, goal) || added;
+    }
+    if (!added) {
+      const double bound = static_cast<int>(found.routes.size()) >= count ? found.routes[count - 1].length : INFINITY;
+      added = add_if([&](std::size_t z) { return least_focal_sum(zones[z], start, goal, clearance) <= bound; });
+    }
+    if (!added) return found;
+  }
 }
 
 Route pull_taut(const Route& route, const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,

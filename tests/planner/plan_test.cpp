@@ -305,6 +305,38 @@ TEST(Planner, UavSlalomsBetweenTwoZones) {
   EXPECT_LT(*r.common_length, 60);
 }
 
+TEST(Planner, LongCrossingThreadsSmallZonesNearItsChord) {
+  // 240 (80 turn radii) with three small discs across the straight line, 60 apart: the legs
+  // between them are long and nearly straight (a city crossing). Any safe path crosses x = 60,
+  // 120, 180 outside the discs grown by d_s, so the shortest polyline through such crossing
+  // points (over the 8 choices of sides) is a lower bound on its length.
+  Scenario s;
+  s.name = "long-crossing";
+  UavSpec u = route_uav("A", {0, 0, 0}, {240, 0, 0});
+  u.safety_margin = 1;
+  s.uavs.push_back(u);
+  const double xs[] = {60, 120, 180}, ys[] = {0.6, -0.4, 0.8}, radius = 1;
+  for (int k = 0; k < 3; ++k) s.zones.push_back(DiscZone{{xs[k], ys[k]}, radius});
+  s.zones.push_back(DiscZone{{90, 5}, 1.5});  // distractors beside the way
+  s.zones.push_back(DiscZone{{150, -5}, 1.5});
+  s.zone_ids = {"Z1", "Z2", "Z3", "D1", "D2"};
+  double bound = INFINITY;
+  for (int sides = 0; sides < 8; ++sides) {
+    double length = 0, x = 0, y = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double reach = radius + u.safety_margin, ny = (sides >> k & 1) ? ys[k] + reach : ys[k] - reach;
+      length += std::hypot(xs[k] - x, ny - y);
+      x = xs[k], y = ny;
+    }
+    bound = std::min(bound, length + std::hypot(240 - x, y));
+  }
+  const PlanReport r = plan_scenario(s, {PlanMode::optimal, {}});
+  ASSERT_NO_FATAL_FAILURE(expect_solved_and_verified(s, r));
+  EXPECT_GE(*r.common_length, bound);
+  EXPECT_LE(*r.common_length, 1.002 * bound);
+  EXPECT_LE(r.uavs[0].segments.size(), 8u);  // a few segments per zone passed, not a cusp per leg
+}
+
 TEST(Planner, FleetWhoseRoutesDifferOneAndAHalfFoldPlansAtTheLongerLength) {
   // A flies 30 over open ground; B's straight line is cut by a wall it must go over (its route
   // about 1.6 times A's chord): A is stretched to B's length, both certified, separation too.
