@@ -49,7 +49,9 @@ struct RouteSearch {
 // the clearance (to 1e-9 relative). The search is label-setting A* over (node, signature): each
 // node keeps at most `count` labels of distinct signatures, and signature entries stay 0 or 1
 // (any other value winds around the zone: never the shortest of a class that matters). The direct
-// segment, when clear, is the first route (no corners).
+// segment, when clear, is the first route (no corners). Zones join the search as its routes meet
+// them, then those reaching into the ellipse of the count-th route's length: the same routes as
+// a search among all zones, at the cost of the zones near them.
 RouteSearch search_routes(const Complex<double>& start, const Complex<double>& goal, std::span<const Zone> zones,
                           double clearance, int count, const std::optional<RouteTurns>& turns = std::nullopt);
 
