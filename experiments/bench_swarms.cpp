@@ -4,10 +4,13 @@
 // cases solved (each solved plan re-verified by `verify_report`, so "solved" is certified),
 // median plan time, median common length over the fleet's Dubins lower bound (the longest
 // UAV's Dubins length: no UAV can fly less), and the pairs that needed deconfliction.
-// Usage: bench_swarms [CASES_PER_FAMILY] (default 10) [--family NAME]... [--write DIR] [--markdown];
-// with --family, only the named families (random, manoeuvre, transition, cross, grid,
-// converge); with --write, each case's scenario file is written to DIR/<name>.json too (to
-// replay one with `phplan plan`).
+// Usage: bench_swarms [CASES_PER_FAMILY] (default 10) [--family NAME]... [--n N]... [--first K]
+// [--write DIR] [--progress] [--markdown]; with --family, only the named families (random,
+// manoeuvre, transition, cross, grid, converge); with --n, only the Dubins fleet families' of
+// that N; with --first, cases K, K + 1, ... of each family; with --write, each case's scenario
+// file is written to DIR/<name>.json too (to replay one with `phplan plan`); with --progress,
+// the planner's progress lines. Each case's outcome and CPU time go to stderr.
+#include "cpu_time.h"
 #include "dubins.h"
 #include "plan.h"
 #include "report.h"
@@ -15,7 +18,6 @@
 #include "verify.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -46,24 +48,34 @@ double fleet_dubins_bound(const Scenario& s) {
   return bound;
 }
 
-void run(const bench::SwarmCase& c, Tally& t, const std::string& write_dir) {
-  if (!write_dir.empty()) write_json_file_atomically(write_dir + "/" + c.scenario.name + ".json", c.json);
+struct RunOptions {
+  std::string write_dir;
+  bool progress = false;
+};
+
+void run(const bench::SwarmCase& c, Tally& t, const RunOptions& how) {
+  if (!how.write_dir.empty()) write_json_file_atomically(how.write_dir + "/" + c.scenario.name + ".json", c.json);
   ++t.cases;
-  const auto start = std::chrono::steady_clock::now();
-  const PlanReport report = plan_scenario(c.scenario, {});
-  t.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  PlanOptions options;
+  if (how.progress) options.progress = [](const std::string& line) { std::fprintf(stderr, "  %s\n", line.c_str()); };
+  const double start = bench::cpu_seconds();
+  const PlanReport report = plan_scenario(c.scenario, options);
+  const double seconds = bench::cpu_seconds() - start;
+  t.seconds.push_back(seconds);
   if (report.status != "solved") {
-    std::fprintf(stderr, "%s: %s\n", c.scenario.name.c_str(), report.reason.value_or("").c_str());
+    std::fprintf(stderr, "%s: %.2f s: %s\n", c.scenario.name.c_str(), seconds, report.reason.value_or("").c_str());
     return;
   }
   if (!verify_report(c.scenario, report).ok()) {
     ++t.unsound;
-    std::fprintf(stderr, "%s: solved but does not verify\n", c.scenario.name.c_str());
+    std::fprintf(stderr, "%s: %.2f s: solved but does not verify\n", c.scenario.name.c_str(), seconds);
     return;
   }
   ++t.solved;
   t.deconflicted += report.deconflicted_pairs.value_or(0);
   t.over_bound.push_back(*report.common_length / fleet_dubins_bound(c.scenario));
+  std::fprintf(stderr, "%s: %.2f s: solved, L / bound %.3f, %d pairs deconflicted\n", c.scenario.name.c_str(), seconds,
+               t.over_bound.back(), report.deconflicted_pairs.value_or(0));
 }
 
 }  // namespace
@@ -71,22 +83,27 @@ void run(const bench::SwarmCase& c, Tally& t, const std::string& write_dir) {
 int main(int argc, char** argv) {
   const int per_family = argc > 1 && argv[1][0] != '-' ? std::atoi(argv[1]) : 10;
   bool markdown = false;
+  int first = 0;
   std::set<std::string> only;
-  std::string write_dir;
+  std::set<int> sizes;
+  RunOptions how;
   for (int a = 1; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--markdown")) markdown = true;
+    if (!std::strcmp(argv[a], "--progress")) how.progress = true;
     if (!std::strcmp(argv[a], "--family") && a + 1 < argc) only.insert(argv[++a]);
-    if (!std::strcmp(argv[a], "--write") && a + 1 < argc) write_dir = argv[++a];
+    if (!std::strcmp(argv[a], "--n") && a + 1 < argc) sizes.insert(std::atoi(argv[++a]));
+    if (!std::strcmp(argv[a], "--first") && a + 1 < argc) first = std::atoi(argv[++a]);
+    if (!std::strcmp(argv[a], "--write") && a + 1 < argc) how.write_dir = argv[++a];
   }
   const auto wanted = [&](const char* family) { return only.empty() || only.count(family); };
   std::map<std::string, Tally> tallies;
   for (int n : {5, 10})
     for (const char* family : {"random", "manoeuvre", "transition"})
-      for (int k = 0; k < per_family && wanted(family); ++k)
-        run(bench::dubins_fleet_case(family, n, k, 2026), tallies[std::string(family) + " N=" + std::to_string(n)], write_dir);
+      for (int k = first; k < first + per_family && wanted(family) && (sizes.empty() || sizes.count(n)); ++k)
+        run(bench::dubins_fleet_case(family, n, k, 2026), tallies[std::string(family) + " N=" + std::to_string(n)], how);
   for (const auto& [family, n] : {std::pair{"cross", 16}, {"grid", 16}, {"converge", 8}})
-    for (int k = 0; k < per_family && wanted(family); ++k)
-      run(bench::crossing_case(family, n, k), tallies[std::string(family) + " N=" + std::to_string(n)], write_dir);
+    for (int k = first; k < first + per_family && wanted(family); ++k)
+      run(bench::crossing_case(family, n, k), tallies[std::string(family) + " N=" + std::to_string(n)], how);
 
   const char* row = markdown ? "| %-16s | %5d | %7.0f %% | %9.2f | %10.3f | %12.1f | %7d |\n"
                              : "%-18s %5d %8.0f %% %10.2f %11.3f %13.1f %8d\n";

@@ -24,6 +24,7 @@ class Search {
 
   Deconfliction run() {
     chosen_.assign(n_, kUnassigned);
+    depth_of_.assign(n_, 0);
     bool all_found = true, all_exhausted = true;
     for (const auto& component : components()) {
       if (!all_found) break;
@@ -32,7 +33,8 @@ class Search {
         continue;
       }
       blocked_ = false;
-      if (!assign(component, 0)) {
+      std::set<int> culprits;
+      if (!assign(component, 0, culprits)) {
         all_found = false;
         all_exhausted = !blocked_;
         failed_ = component.front();
@@ -99,40 +101,62 @@ class Search {
     return best;
   }
 
+  std::uint64_t key(int i, std::size_t a, int j, std::size_t b) const {
+    return ((static_cast<std::uint64_t>(i) * width_ + a) * n_ + j) * width_ + b;
+  }
+
   bool separated(int i, std::size_t a, int j, std::size_t b) {
     if (i > j) {
       std::swap(i, j);
       std::swap(a, b);
     }
-    const std::uint64_t key = ((static_cast<std::uint64_t>(i) * width_ + a) * n_ + j) * width_ + b;
-    if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+    const std::uint64_t k = key(i, a, j, b);
+    if (const auto it = memo_.find(k); it != memo_.end()) return it->second;
     ++tests_;
     const bool apart = p_.separated(i, a, j, b);
     if (!apart) conflicted_.insert({i, j});
-    return memo_[key] = apart;
+    return memo_[k] = apart;
   }
 
-  // Depth-first over the component's UAVs; true when every one is assigned without conflict.
-  bool assign(const std::vector<int>& component, std::size_t depth) {
+  // The caller's estimate, remembered: the search revisits the same pairs of alternatives.
+  double room(int i, std::size_t a, int j, std::size_t b) {
+    if (i > j) {
+      std::swap(i, j);
+      std::swap(a, b);
+    }
+    const auto [it, fresh] = room_.try_emplace(key(i, a, j, b), 0.0);
+    if (fresh) it->second = p_.room(i, a, j, b);
+    return it->second;
+  }
+
+  // Depth-first over the component's UAVs with conflict-directed backjumping (Prosser 1993):
+  // true when every one is assigned without conflict; else `culprits` receives the assigned
+  // UAVs whose choices rule out every alternative below, and the search returns past every
+  // UAV not among them (trying its other alternatives could not help).
+  bool assign(const std::vector<int>& component, std::size_t depth, std::set<int>& culprits) {
     if (depth == component.size()) return true;
     const int i = next_uav(component);
+    // Its assigned neighbours, the earliest assigned first: a conflict with an early UAV lets
+    // the search jump back further.
     std::vector<int> assigned;
     for (int j : neighbours_[i])
       if (chosen_[j] != kUnassigned) assigned.push_back(j);
+    std::stable_sort(assigned.begin(), assigned.end(), [&](int x, int y) { return depth_of_[x] < depth_of_[y]; });
     // Roomiest alternatives first (least room to any assigned neighbour, larger first), then
     // the caller's order.
     std::vector<std::pair<double, std::size_t>> order;
     for (std::size_t a = 0; a < p_.alternatives[i]; ++a) {
-      double room = 0;
+      double least = 0;
       if (!assigned.empty()) {
-        room = INFINITY;
-        for (int j : assigned) room = std::min(room, p_.room(std::min(i, j), i < j ? a : chosen_[j], std::max(i, j), i < j ? chosen_[j] : a));
+        least = INFINITY;
+        for (int j : assigned) least = std::min(least, room(i, a, j, chosen_[j]));
       }
-      order.emplace_back(-room, a);
+      order.emplace_back(-least, a);
     }
     std::stable_sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (const auto& [room, a] : order) {
-      if (tests_ >= p_.budget) {
+    std::set<int> blamed;
+    for (const auto& [least, a] : order) {
+      if (tests_ >= p_.budget || ++steps_ > p_.step_budget) {
         blocked_ = true;
         return false;
       }
@@ -140,15 +164,25 @@ class Search {
       for (int j : assigned)
         if (!separated(i, a, j, chosen_[j])) {
           ++blame_[{std::min(i, j), std::max(i, j)}];
+          blamed.insert(j);
           fits = false;
           break;
         }
       if (!fits) continue;
       chosen_[i] = a;
-      if (assign(component, depth + 1)) return true;
+      depth_of_[i] = depth;
+      std::set<int> below;
+      if (assign(component, depth + 1, below)) return true;
       chosen_[i] = kUnassigned;
       if (blocked_) return false;
+      if (!below.count(i)) {  // i's choice is not why the rest failed: jump back past it
+        culprits = std::move(below);
+        return false;
+      }
+      below.erase(i);
+      blamed.insert(below.begin(), below.end());
     }
+    culprits = std::move(blamed);
     return false;
   }
 
@@ -157,10 +191,12 @@ class Search {
   std::vector<std::vector<int>> neighbours_;
   std::size_t width_ = 1;
   std::vector<std::size_t> chosen_;
+  std::vector<std::size_t> depth_of_;  // per assigned UAV, where in the search it was assigned
   std::unordered_map<std::uint64_t, bool> memo_;
+  std::unordered_map<std::uint64_t, double> room_;
   std::set<std::pair<int, int>> conflicted_;
   std::map<std::pair<int, int>, long> blame_;
-  long tests_ = 0;
+  long tests_ = 0, steps_ = 0;
   bool blocked_ = false;  // the budget ran out in the current component
   int failed_ = -1;       // the least UAV of the component the search failed in
 };

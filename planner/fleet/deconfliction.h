@@ -1,8 +1,9 @@
 // A conflict-free combination of the fleet's paths: each UAV has alternatives of its target
 // length, and one is chosen per UAV so that every pair that can come close is certified apart.
 // A constraint problem over pairwise certified conflicts, solved by a complete backtracking
-// search (docs/planner.md, "Deconfliction"): the pair tests are costly certificates, so they are
-// made lazily, only between a UAV being assigned and its assigned neighbours, and remembered.
+// search with conflict-directed backjumping (docs/planner.md, "Deconfliction"): the pair tests
+// are costly certificates, so they are made lazily, only between a UAV being assigned and its
+// assigned neighbours, and remembered.
 #pragma once
 
 #include <cstddef>
@@ -26,6 +27,9 @@ struct DeconflictionProblem {
   std::function<double(int i, std::size_t a, int j, std::size_t b)> room;
   // Pair tests allowed before the search gives up (undecided, reported as not found).
   long budget = 20000;
+  // Alternatives tried (remembered tests included) allowed before the search gives up: bounds
+  // the search's own work where the tests are all remembered.
+  long step_budget = 200000;
 };
 
 struct Deconfliction {

@@ -1,6 +1,7 @@
 // The deconfliction search against exhaustive enumeration: on random conflict tables it finds
 // a combination exactly when one exists, every combination it returns is conflict-free, it
-// tests each pair of alternatives at most once, and it is deterministic.
+// tests each pair of alternatives at most once, it jumps back past UAVs a conflict does not
+// involve, and it is deterministic.
 #include "deconfliction.h"
 
 #include <gtest/gtest.h>
@@ -154,6 +155,47 @@ TEST(Deconfliction, BudgetExhaustionIsNotAProof) {
   const Deconfliction none = deconflict(p);
   EXPECT_FALSE(none.chosen);
   EXPECT_NE(std::find(t.close.begin(), t.close.end(), none.hardest), t.close.end());
+}
+
+// A line of 16 UAVs, 8 alternatives each, every neighbouring combination apart, and UAVs 0
+// and 15 (also close) in conflict whatever they choose.
+Table line_with_blocked_ends() {
+  Table t{16, 8, {}, {}};
+  for (int i = 0; i + 1 < 16; ++i) t.close.emplace_back(i, i + 1);
+  t.close.emplace_back(0, 15);
+  for (std::size_t a = 0; a < 8; ++a)
+    for (std::size_t b = 0; b < 8; ++b) t.conflicts.insert({0, a, 15, b});
+  return t;
+}
+
+TEST(Deconfliction, BackjumpsOverUavsThatAreNotToBlame) {
+  // Chronological backtracking would retry the 8^14 choices of the UAVs between 0 and 15; the
+  // conflict names only them, so the search proves "no combination" in a few steps per
+  // alternative.
+  Table t = line_with_blocked_ends();
+  DeconflictionProblem p = t.problem();
+  p.step_budget = 2000;
+  const Deconfliction d = deconflict(p);
+  EXPECT_FALSE(d.chosen);
+  EXPECT_TRUE(d.exhausted);
+  EXPECT_EQ(d.hardest, std::make_pair(0, 15));
+  // Removing one conflict leaves exactly one way for the pair, which is found.
+  t.conflicts.erase({0, 3, 15, 5});
+  const Deconfliction one = deconflict(t.problem());
+  ASSERT_TRUE(one.chosen);
+  EXPECT_TRUE(t.fits(*one.chosen));
+  EXPECT_EQ((*one.chosen)[0], 3u);
+  EXPECT_EQ((*one.chosen)[15], 5u);
+}
+
+TEST(Deconfliction, StepBudgetExhaustionIsNotAProof) {
+  // The same line and conflict with too few steps allowed: the search is undecided.
+  const Table t = line_with_blocked_ends();
+  DeconflictionProblem p = t.problem();
+  p.step_budget = 5;
+  const Deconfliction d = deconflict(p);
+  EXPECT_FALSE(d.chosen);
+  EXPECT_FALSE(d.exhausted);
 }
 
 TEST(Deconfliction, Deterministic) {
