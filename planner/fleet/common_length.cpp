@@ -186,23 +186,32 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
     std::vector<double> stretch;  // x / x is exactly 1: arriving last, a UAV samples its own length
     for (std::size_t i = 0; i < n; ++i) stretch.push_back((time + schedule.latest_offset()) / schedule.arrival(i, time));
     SeparatedChoice choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
-    if (choice.chosen.empty() && options.mode == PlanMode::optimal && options.chains) {
-      std::vector<bool> widen(n, false);
+    if (options.mode == PlanMode::optimal && options.chains) {
       // Pairs that start closer than the separation conflict whatever their shapes.
       const auto apart_at_start = [&](int p, int q) {
         const Pose &from_p = problems[p].spec().start, &from_q = problems[q].spec().start;
         return std::hypot(from_p.x - from_q.x, from_p.y - from_q.y) >= separation;
       };
-      for (const auto& [p, q] : choice.deconflicted)
-        if (apart_at_start(p, q)) widen[p] = widen[q] = true;
-      bool widened = false;
-      for (std::size_t i = 0; i < n; ++i)
-        if (widen[i])
-          for (Candidate& c : problems[i].chains_of_length(anchors[i].shortest, a.lengths[i], kShapeAlternatives)) {
-            a.alternatives[i].push_back(std::move(c));
-            widened = true;
+      // Each search that finds no combination names the pairs it found in conflict; their UAVs
+      // not yet widened get the chains, until a combination is found or no UAV is left (the
+      // backjumping search tests few pairs, so one round may not name them all).
+      std::vector<bool> widened(n, false);
+      while (choice.chosen.empty()) {
+        std::vector<bool> widen(n, false);
+        for (const auto& [p, q] : choice.deconflicted)
+          if (apart_at_start(p, q)) widen[p] = widen[q] = true;
+        bool more = false;
+        for (std::size_t i = 0; i < n; ++i)
+          if (widen[i] && !widened[i]) {
+            widened[i] = true;
+            for (Candidate& c : problems[i].chains_of_length(anchors[i].shortest, a.lengths[i], kShapeAlternatives)) {
+              a.alternatives[i].push_back(std::move(c));
+              more = true;
+            }
           }
-      if (widened) choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
+        if (!more) break;
+        choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
+      }
     }
     a.deconflicted_pairs = choice.deconflicted.size();
     if (!choice.chosen.empty()) a.chosen = choice.chosen;
