@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace phplan {
 namespace {
@@ -186,6 +187,8 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
     std::vector<double> stretch;  // x / x is exactly 1: arriving last, a UAV samples its own length
     for (std::size_t i = 0; i < n; ++i) stretch.push_back((time + schedule.latest_offset()) / schedule.arrival(i, time));
     SeparatedChoice choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
+    // The pairs some search of this attempt found in conflict (a later round's may not repeat them).
+    std::set<std::pair<int, int>> deconflicted(choice.deconflicted.begin(), choice.deconflicted.end());
     if (options.mode == PlanMode::optimal && options.chains) {
       // Pairs that start closer than the separation conflict whatever their shapes.
       const auto apart_at_start = [&](int p, int q) {
@@ -211,9 +214,10 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
           }
         if (!more) break;
         choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
+        deconflicted.insert(choice.deconflicted.begin(), choice.deconflicted.end());
       }
     }
-    a.deconflicted_pairs = choice.deconflicted.size();
+    a.deconflicted_pairs = deconflicted.size();
     if (!choice.chosen.empty()) a.chosen = choice.chosen;
     // Without a combination the first choices are reported: their failing pairs and minimum.
     std::vector<std::span<const PHQuintic<double>>> paths;

@@ -35,7 +35,7 @@ struct CommonLength {
   std::vector<std::size_t> chosen;                   // per UAV, the alternative flown
   FleetSeparation separation;                        // of the chosen paths (when required)
   std::vector<std::size_t> short_of;                 // UAVs with no feasible path of this length
-  std::size_t deconflicted_pairs = 0;                // pairs whose first choices conflicted
+  std::size_t deconflicted_pairs = 0;                // pairs some search of the attempt found in conflict
   bool ok() const { return short_of.empty() && separation.failing.empty(); }
   const Candidate& path(std::size_t i) const { return alternatives[i][chosen[i]]; }
 };

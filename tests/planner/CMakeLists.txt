@@ -15,7 +15,7 @@ target_compile_definitions(planner_ed269_zones_test PRIVATE PHPLAN_TEST_DATA="${
 phplan_test(planner_arrival_test arrival_test.cpp LIBS phplan_planner)
 phplan_test(planner_spatial_planner_test spatial_planner_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_arrival_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_include_directories(planner_plan_test PRIVATE ${CMAKE_SOURCE_DIR}/experiments)  # stretch_cases.h
+target_include_directories(planner_plan_test PRIVATE ${CMAKE_SOURCE_DIR}/experiments)  # stretch_cases.h, swarm_families.h
 
 # The command line, end to end: exit codes 0 (claims hold), 1 (a claim fails), 2 (bad input).
 function(phplan_cli_test name code pattern)

@@ -10,6 +10,7 @@
 #include "ph_chain.h"
 #include "plan.h"
 #include "stretch_cases.h"
+#include "swarm_families.h"
 #include "trajectory.h"
 #include "uav_problem.h"
 #include "verify.h"
@@ -337,6 +338,23 @@ TEST(Planner, LoneUavsAreStretchedToTheLengthAPacerSets) {
     EXPECT_NEAR(*r.common_length, *pacer.common_length, 1e-12 * *pacer.common_length) << i;
     EXPECT_GE(*r.common_length, 1.05 * *alone.common_length * (1 - 1e-3)) << i;
   }
+}
+
+TEST(Planner, FormationMakingAHalfTurnIsDeconflictedAtOneLength) {
+  // bench_swarms' first formation manoeuvre: five UAVs abreast, 3 apart, turning half left (rho
+  // 1, separation 2); the outer UAV sets the length and the inner ones fly up to twice their
+  // shortest. One search round of chains named too few UAVs and no length tried worked; with
+  // the rounds every pair is certified apart, all at one length.
+  const bench::SwarmCase c = bench::dubins_fleet_case("manoeuvre", 5, 0, 2026);
+  const PlanReport r = plan_scenario(c.scenario, {});
+  expect_solved_and_verified(c.scenario, r);
+  EXPECT_GE(r.separation->lower, 2.0);
+  ASSERT_TRUE(r.deconflicted_pairs);
+  EXPECT_GE(*r.deconflicted_pairs, 1);
+  // Equal lengths, so the inner UAVs fly far more than their shortest: some chain or loop.
+  double least_dubins = INFINITY;
+  for (const UavReport& u : r.uavs) least_dubins = std::min(least_dubins, *u.dubins_length);
+  EXPECT_GT(*r.common_length, 1.5 * least_dubins);
 }
 
 // Three UAVs on a circle flying through its centre to the far side at one speed: every shape
