@@ -2,8 +2,9 @@
 // formation manoeuvres, formation transitions; N = 5 and 10) and crossing flows (2 x 8 crossing
 // at right angles, grid to grid, converging on a point), planned in optimal mode. Per family:
 // cases solved (each solved plan re-verified by `verify_report`, so "solved" is certified),
-// median plan time, median common length over the fleet's Dubins lower bound (the longest
-// UAV's Dubins length: no UAV can fly less), and the pairs that needed deconfliction.
+// median plan CPU time (over all cases), median common length over the fleet's Dubins lower
+// bound (the longest UAV's Dubins length: no UAV can fly less), and the pairs that needed
+// deconfliction.
 // Usage: bench_swarms [CASES_PER_FAMILY] (default 10) [--family NAME]... [--n N]... [--first K]
 // [--write DIR] [--progress] [--markdown]; with --family, only the named families (random,
 // manoeuvre, transition, cross, grid, converge); with --n, only the Dubins fleet families' of
