@@ -5,7 +5,8 @@
 // L / (3D length bound) of each UAV, then the solved counts and the median L / bound of both
 // variants and the CPU time per fleet. The generator is fixed-seed and portable (mt19937_64,
 // its raw output scaled by hand).
-// Usage: bench_spatial_fleets [CASES] (default 24)
+// Usage: bench_spatial_fleets [CASES [CASE]] (default 24; CASE: that case alone, its planner
+// progress on stderr)
 #include "plan.h"
 #include "spatial_chain.h"
 
@@ -80,12 +81,16 @@ int main(int argc, char** argv) {
   int solved[2] = {0, 0};
   std::vector<double> ratios[2];
   double seconds = 0;
+  const int only = argc > 2 ? std::atoi(argv[2]) : -1;
+  PlanOptions options;
+  if (only >= 0) options.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   for (int i = 0; i < cases; ++i) {
+    if (only >= 0 && i != only) continue;
     Scenario s = spatial_fleet(kSeed, i);
     for (int variant = 0; variant < 2; ++variant) {
       if (variant == 1) s.zone_altitudes.assign(s.zones.size(), AltitudeRange{});
       const std::clock_t start = std::clock();
-      const PlanReport r = plan_scenario(s, {});
+      const PlanReport r = plan_scenario(s, options);
       if (variant == 0) seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
       std::printf("case %2d %s %-10s", i, variant == 0 ? "as given" : "infinite", r.status.c_str());
       if (r.status == "solved") {

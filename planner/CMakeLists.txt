@@ -29,6 +29,7 @@ add_library(phplan_planner STATIC
   fleet/optimal_planner.cpp
   fleet/paper_pipeline.cpp
   spatial/spatial_bound.cpp
+  spatial/climb_path.cpp
   spatial/spatial_planner.cpp
   plan.cpp
   verify.cpp

@@ -122,13 +122,17 @@ std::optional<ChainCandidate> fit_chain(std::vector<Knot> knots, double kappa_li
 
 namespace {
 
-// The refinement's variables: every knot's curvature; the joints' position and heading too (the
-// end poses are the UAV's). Variable v moves knot v / 4.
+// The refinement's variables: every knot's curvature (but the start's when pinned); the joints'
+// position and heading too (the end poses are the UAV's). Variable v moves knot v / 4.
 struct KnotVariables {
   std::size_t knots;
   double radius;
+  bool pin_start_curvature = false;
   std::size_t count() const { return 4 * knots; }
-  bool movable(std::size_t v) const { return v % 4 == 0 || (v / 4 > 0 && v / 4 + 1 < knots); }
+  bool movable(std::size_t v) const {
+    if (v == 0) return !pin_start_curvature;
+    return v % 4 == 0 || (v / 4 > 0 && v / 4 + 1 < knots);
+  }
   void move(std::vector<Knot>& k, std::size_t v, double h) const {
     Knot& knot = k[v / 4];
     switch (v % 4) {
@@ -150,7 +154,7 @@ double total_excess(const ChainCandidate& c, const SegmentExcess& excess) {
 
 ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double radius, const SegmentExcess& excess,
                             std::optional<double> target_length, const RefineLimits& limits) {
-  const KnotVariables vars{chain.knots.size(), radius};
+  const KnotVariables vars{chain.knots.size(), radius, limits.pin_start_curvature};
   const auto objective = [&](const ChainCandidate& c) { return target_length ? std::abs(c.length - *target_length) : c.length; };
   double current = total_excess(chain, excess);
   long fits = 0;
@@ -183,13 +187,15 @@ ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double rad
 }
 
 std::optional<ChainCandidate> solve_chain_length(const ChainCandidate& chain, double target, double tolerance,
-                                                 double kappa_limit, double radius, const SegmentExcess& excess) {
+                                                 double kappa_limit, double radius, const SegmentExcess& excess,
+                                                 bool pin_start_curvature) {
   if (total_excess(chain, excess) > 0) return std::nullopt;
-  const ChainCandidate near = refine_chain(chain, kappa_limit, radius, excess, target, {.min_step = 1e-4});
+  const ChainCandidate near = refine_chain(chain, kappa_limit, radius, excess, target,
+                                           {.min_step = 1e-4, .pin_start_curvature = pin_start_curvature});
   if (std::abs(near.length - target) <= tolerance * target) return near;
   // The last stretch along one knot variable, by a safeguarded secant (Illinois) on its offset:
   // the variables the length depends on most first, until one reaches the target at zero excess.
-  const KnotVariables vars{near.knots.size(), radius};
+  const KnotVariables vars{near.knots.size(), radius, pin_start_curvature};
   constexpr double kProbe = 1e-4;
   std::vector<std::pair<double, std::size_t>> slopes;  // (slope, variable)
   for (std::size_t v = 0; v < vars.count(); ++v) {

@@ -64,6 +64,7 @@ using SegmentExcess = std::function<double(const PHQuintic<double>&)>;
 struct RefineLimits {
   double step = 0.1, min_step = 1e-3;
   long fits = 1500;
+  bool pin_start_curvature = false;  // the start knot's curvature is a requirement, not a guess
 };
 
 // Pattern search over the joint knots (position, heading, curvature) and the end curvatures:
@@ -75,8 +76,10 @@ ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double rad
 // A chain of exactly `target` length (|L - target| <= tolerance * target, L the exact length
 // rounded) at zero excess, from a chain at zero excess: the pattern search towards the target,
 // then a safeguarded secant along the knot variable the length depends on most. nullopt when
-// the length cannot be reached that way.
+// the length cannot be reached that way. pin_start_curvature keeps the start knot's curvature
+// (a chain joined G2 to a piece before it).
 std::optional<ChainCandidate> solve_chain_length(const ChainCandidate& chain, double target, double tolerance,
-                                                 double kappa_limit, double radius, const SegmentExcess& excess);
+                                                 double kappa_limit, double radius, const SegmentExcess& excess,
+                                                 bool pin_start_curvature = false);
 
 }  // namespace phplan

@@ -1,6 +1,7 @@
 #include "spatial_planner.h"
 
 #include "arrival_schedule.h"
+#include "climb_path.h"
 #include "common_length.h"
 #include "plan_stages.h"
 #include "spatial_bound.h"
@@ -48,14 +49,14 @@ constexpr long kSeparationTests = 20000;
 double clearance_decision_tolerance(double required) { return std::max(1e-3, 0.05 * required); }
 constexpr double kSeparationDecisionTolerance = INFINITY;
 
-using SpatialPath = std::vector<SpatialPHQuintic<double>>;
-
 Vec3<double> direction(double heading, double climb_deg) {
   const double g = climb_deg * kDegree;
   return {std::cos(g) * std::cos(heading), std::cos(g) * std::sin(heading), std::sin(g)};
 }
 
 bool flies_level(const UavSpec& u) { return u.start_z == u.goal_z && u.start_climb_deg == 0 && u.goal_climb_deg == 0; }
+// Level ends at two altitudes: what ClimbAndLevel flies.
+bool climbs_between_levels(const UavSpec& u) { return u.start_z != u.goal_z && u.start_climb_deg == 0 && u.goal_climb_deg == 0; }
 
 double rounded_length(std::span<const SpatialPHQuintic<double>> path) { return round_to_nearest(spatial_chain_length(path)); }
 
@@ -118,6 +119,19 @@ bool decide(const SpatialPHQuintic<double>& c, const UavSpec& spec, const PrismS
   return true;
 }
 
+bool decide_path(const SpatialPath& path, const UavSpec& spec, const PrismSet& prisms) {
+  Tally ignored;
+  return std::all_of(path.begin(), path.end(), [&](const auto& c) { return decide(c, spec, prisms, ignored); });
+}
+
+// The planar zones in the way of a UAV level at altitude z (a prism within d_s of z).
+std::vector<Zone> zones_in_the_way(const Scenario& scenario, const PrismSet& prisms, double z, double margin) {
+  std::vector<Zone> out;
+  for (std::size_t j = 0; j < scenario.zones.size(); ++j)
+    if (in_the_way(prisms.all()[j].altitude, z, margin)) out.push_back(scenario.zones[j]);
+  return out;
+}
+
 // The free angle differences in sweep order: 0, then alternately one step more each way.
 std::vector<int> angle_order() {
   std::vector<int> out{0};
@@ -163,20 +177,27 @@ std::vector<SpatialPHQuintic<double>> hermite_paths(const UavSpec& spec, const P
 
 // One UAV's paths of a given 3D length. A level UAV flies the planar planner's paths at its
 // altitude (lifted exactly), among the footprints in its way; every UAV can fly a single
-// spatial quintic through its poses (spatial_hermite_with_length).
+// spatial quintic through its poses (spatial_hermite_with_length); one that changes altitude
+// between level ends can also climb in a vertical plane and fly level (ClimbAndLevel), which
+// stretches to lengths the single quintic cannot.
 class SpatialUav {
  public:
   SpatialUav(const UavSpec& spec, const Scenario& scenario, const PrismSet& prisms, std::size_t index, bool chains)
       : spec_(spec), prisms_(prisms), bound_(spatial_length_bound(spec)) {
     if (flies_level(spec)) {
-      for (std::size_t j = 0; j < scenario.zones.size(); ++j)
-        if (in_the_way(prisms.all()[j].altitude, spec.start_z, spec.safety_margin)) level_zones_.push_back(scenario.zones[j]);
+      level_zones_ = zones_in_the_way(scenario, prisms, spec.start_z, spec.safety_margin);
       level_index_ = std::make_unique<ZoneIndex>(level_zones_);
       level_problem_ = std::make_unique<UavProblem>(spec, *level_index_, "uavs[" + std::to_string(index) + "]");
       anchors_ = length_anchors(*level_problem_, chains);
       if (anchors_) least_ = anchors_->shortest.length;
     }
     if (!least_) least_ = least_hermite_length();
+    if (climbs_between_levels(spec)) {
+      climb_ = std::make_unique<ClimbAndLevel>(
+          spec, [&](double z) { return zones_in_the_way(scenario, prisms, z, spec.safety_margin); },
+          [&spec = spec_, &prisms](const SpatialPath& p) { return decide_path(p, spec, prisms); });
+      if (const auto l = climb_->least_length(); l && (!least_ || *l < *least_)) least_ = l;
+    }
   }
 
   const UavSpec& spec() const { return spec_; }
@@ -196,6 +217,8 @@ class SpatialUav {
       }
     if (out.empty())
       for (auto& c : hermite_paths(spec_, prisms_, length, count, tally_)) out.push_back({std::move(c)});
+    if (climb_ && static_cast<int>(out.size()) < count)
+      for (auto& p : climb_->paths_of_length(length, count - static_cast<int>(out.size()))) out.push_back(std::move(p));
     return out;
   }
 
@@ -263,6 +286,7 @@ class SpatialUav {
   std::unique_ptr<ZoneIndex> level_index_;
   std::unique_ptr<UavProblem> level_problem_;
   std::optional<LengthAnchors> anchors_;
+  std::unique_ptr<ClimbAndLevel> climb_;
   std::optional<double> least_;
   mutable Tally tally_;
   mutable std::optional<SpatialPHQuintic<double>> least_violating_;

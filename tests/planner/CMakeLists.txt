@@ -14,6 +14,7 @@ phplan_test(planner_ed269_zones_test ed269_zones_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_ed269_zones_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 phplan_test(planner_arrival_test arrival_test.cpp LIBS phplan_planner)
 phplan_test(planner_spatial_planner_test spatial_planner_test.cpp LIBS phplan_planner)
+phplan_test(planner_climb_path_test climb_path_test.cpp LIBS phplan_planner)
 target_compile_definitions(planner_arrival_test PRIVATE PHPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_include_directories(planner_plan_test PRIVATE ${CMAKE_SOURCE_DIR}/experiments)  # stretch_cases.h
 
@@ -104,5 +105,8 @@ phplan_plan_test(paper_schedule 2 NOTHING ARGS ${data}/merge-8.json --mode paper
 phplan_plan_test(spatial 0 VERIFY ARGS ${data}/over-the-low-zone.json
                  FILES report.json scenario.json UAV1.csv UAV2.csv plan.png profiles.png plan3d.png
                  OUTPUT "solved, common length")
+# A climbing UAV stretched 30 % to a level one's length (ClimbAndLevel), verified.
+phplan_plan_test(spatial_stretch_climb 0 VERIFY ARGS ${data}/spatial-stretch-climb.json
+                 FILES report.json scenario.json LONG.csv CLIMB.csv OUTPUT "solved, common length 520")
 phplan_plan_test(spatial_paper 2 NOTHING ARGS ${data}/over-the-low-zone.json --mode paper OUTPUT "--mode: a spatial scenario")
 phplan_plan_test(unsafe_start 2 NOTHING ARGS ${data}/near-zone-scenario.json OUTPUT "uavs\\[1\\]\\.start: .*no path can be safe")

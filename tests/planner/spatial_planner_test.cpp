@@ -5,7 +5,9 @@
 #include "plan.h"
 #include "spatial_bound.h"
 #include "spatial_chain.h"
+#include "report.h"
 #include "spatial_planner.h"
+#include "verify.h"
 
 #include <gtest/gtest.h>
 
@@ -271,4 +273,30 @@ TEST(SpatialPlanner, PaperModeIsRefusedNamingTheOption) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.json_path(), "--mode");
   }
+}
+
+// A UAV that climbs 50 m over 400 m beside a level one 520 m long: the common length is 1.3
+// times its chord, beyond any single spatial quintic of its poses (it bulges past the climb
+// bound some ten to thirty percent above the chord). It climbs in a vertical plane and flies a
+// level chain with a detour (ClimbAndLevel): certified, G2 at every joint, of the common 3D
+// length, and the report round-trips through JSON to an independent verification.
+TEST(SpatialPlanner, ClimbingUavStretchedToTheCommonLength) {
+  Scenario s = spatial("stretch-climb", {uav("LONG", 0, 0, 80, 0, 520, 0, 80, 0, 30, 5),
+                                          uav("CLIMB", 0, 120, 80, 0, 400, 120, 130, 0, 30, 5)});
+  for (UavSpec& u : s.uavs) u.max_climb_deg = u.max_descent_deg = 15;
+  s.separation = 10;
+  add_zone(s, "LOW", DiscZone{{200, 60}, 30}, {-INFINITY, 30});
+  const PlanReport r = plan(s);
+  expect_solved_fleet(r, s);
+  EXPECT_NEAR(*r.common_length, 520, 1e-9);
+  const UavReport& climb = r.uavs[1];
+  EXPECT_GT(climb.spatial_segments.size(), 3u);  // the climb's three quintics and a level chain
+  const auto joints = check_spatial_joints(climb.spatial_segments, 1 / s.uavs[1].min_turn_radius);
+  for (const JointCheck& j : joints) EXPECT_TRUE(j.ok()) << "joint " << j.joint;
+  // It does climb: the flight-path angle reaches well above the average slope 50 / 400.
+  EXPECT_GT(climb.climb->upper, std::atan(50.0 / 400) / kDegree);
+  EXPECT_NEAR(climb.spatial_segments.back().end().z, 130, 1e-9);
+  const PlanReport reread = parse_report(nlohmann::json::parse(to_ordered_json(r).dump()));
+  const Verification v = verify_report(s, reread);
+  EXPECT_TRUE(v.ok()) << (v.failures.empty() ? "" : v.failures.front());
 }
