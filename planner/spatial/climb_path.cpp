@@ -231,7 +231,7 @@ std::vector<SpatialPath> ClimbAndLevel::paths_of_length(double length, int count
         knots->front().kappa = 0;
         auto chain = fit_chain(std::move(*knots), v->kappa_max());
         if (!chain) continue;
-        *chain = refine_chain(*chain, v->kappa_max(), rho, excess, target, {.pin_start_curvature = true});
+        *chain = refine_chain(*chain, v->kappa_max(), rho, excess, target, {.fits = kRefineFits, .pin_start_curvature = true});
         take(*chain);
         if (out.size() > before) break;  // one path per side
       }

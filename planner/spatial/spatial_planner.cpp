@@ -27,6 +27,8 @@ constexpr double kDegree = std::numbers::pi / 180;
 // Alternatives kept per UAV for separation; raising the common length as common_length.cpp
 // does: steps, their ratio, bisections after the first success.
 constexpr int kAlternatives = 8;
+// Of which climb-and-level paths (each a chain refined to the length: the costly kind).
+constexpr int kClimbAlternatives = 3;
 constexpr int kLengthenings = 6;
 constexpr double kLengthening = 1.03;
 constexpr int kRefinements = 4;
@@ -218,7 +220,8 @@ class SpatialUav {
     if (out.empty())
       for (auto& c : hermite_paths(spec_, prisms_, length, count, tally_)) out.push_back({std::move(c)});
     if (climb_ && static_cast<int>(out.size()) < count)
-      for (auto& p : climb_->paths_of_length(length, count - static_cast<int>(out.size()))) out.push_back(std::move(p));
+      for (auto& p : climb_->paths_of_length(length, std::min(kClimbAlternatives, count - static_cast<int>(out.size()))))
+        out.push_back(std::move(p));
     return out;
   }
 
