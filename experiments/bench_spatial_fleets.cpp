@@ -33,37 +33,51 @@ class Uniform {
   std::mt19937_64 rng_;
 };
 
+// How far a lane's UAV strays: its direction (radians), its end headings about it, and its
+// altitude change as a fraction of the straight-line climb budget (15 degrees).
+struct Spread {
+  double direction, heading, climb;
+};
+
+// UAV i of a fleet: from (0, y) about +x, its chord within 8 % of `base` (simultaneous arrival),
+// rho 30, d_s 5, start altitude 60-100.
+UavSpec lane_uav(Uniform& u, int i, double y, double base, const Spread& spread) {
+  const double degree = std::numbers::pi / 180;
+  UavSpec a;
+  a.id = "U" + std::to_string(i);
+  a.min_turn_radius = 30;
+  a.safety_margin = 5;
+  const double chord = base * u(0.92, 1.08), direction = u(-spread.direction, spread.direction);
+  a.start = {0, y, u(-spread.heading, spread.heading) + direction};
+  a.goal = {chord * std::cos(direction), y + chord * std::sin(direction), u(-spread.heading, spread.heading) + direction};
+  a.start_heading_deg = a.start.heading / degree;
+  a.goal_heading_deg = a.goal.heading / degree;
+  a.start_z = 80 + u(-20, 20);
+  a.goal_z = a.start_z + u(-spread.climb, spread.climb) * chord * std::tan(15 * degree);
+  return a;
+}
+
+// Zone j: a disc of radius r (even j) or the square of half side r (odd j) about (cx, cy).
+void add_footprint(Scenario& s, int j, double cx, double cy, double r) {
+  if (j % 2 == 0) s.zones.push_back(DiscZone{{cx, cy}, r});
+  else s.zones.push_back(PolygonZone{{{cx - r, cy - r}, {cx + r, cy - r}, {cx + r, cy + r}, {cx - r, cy + r}}});
+  s.zone_ids.push_back("Z" + std::to_string(j));
+}
+
 Scenario spatial_fleet(std::uint64_t seed, int index) {
   Uniform u(seed * 1000003 + index);
   Scenario s;
   s.name = "spatial-" + std::to_string(index);
   s.spatial = true;
   const int uavs = 1 + index % 4;
-  const double degree = std::numbers::pi / 180;
   const double base = u(300, 600);  // simultaneous arrival: chords within 8 % of each other
-  for (int i = 0; i < uavs; ++i) {
-    UavSpec a;
-    a.id = "U" + std::to_string(i);
-    a.min_turn_radius = 30;
-    a.safety_margin = 5;
-    const double y = 80.0 * i;
-    const double chord = base * u(0.92, 1.08), direction = u(-0.4, 0.4);
-    a.start = {0, y, u(-0.5, 0.5) + direction};
-    a.goal = {chord * std::cos(direction), y + chord * std::sin(direction), u(-0.5, 0.5) + direction};
-    a.start_heading_deg = a.start.heading / degree;
-    a.goal_heading_deg = a.goal.heading / degree;
-    a.start_z = 80 + u(-20, 20);
-    a.goal_z = a.start_z + u(-0.5, 0.5) * chord * std::tan(15 * degree);
-    s.uavs.push_back(a);
-  }
+  for (int i = 0; i < uavs; ++i) s.uavs.push_back(lane_uav(u, i, 80.0 * i, base, {0.4, 0.5, 0.5}));
   s.separation = uavs > 1 ? 10 : 0;
   // Zones across the fleet's way, low (ceiling below the lower end) or high (floor above the higher).
   const int zones = 1 + index % 3;
   for (int j = 0; j < zones; ++j) {
     const double cx = u(150, 300), cy = u(-40, 80.0 * uavs), r = u(20, 50);
-    if (j % 2 == 0) s.zones.push_back(DiscZone{{cx, cy}, r});
-    else s.zones.push_back(PolygonZone{{{cx - r, cy - r}, {cx + r, cy - r}, {cx + r, cy + r}, {cx - r, cy + r}}});
-    s.zone_ids.push_back("Z" + std::to_string(j));
+    add_footprint(s, j, cx, cy, r);
     s.zone_altitudes.push_back(u(0, 1) < 0.6 ? AltitudeRange{-INFINITY, u(10, 35)} : AltitudeRange{u(250, 300), INFINITY});
   }
   return s;
@@ -79,25 +93,12 @@ Scenario target_fleet(std::uint64_t seed, int index) {
   s.name = "spatial-target-" + std::to_string(index);
   s.spatial = true;
   const int uavs = 2 + index % 15;
-  const double degree = std::numbers::pi / 180;
   const double base = u(300, 600);
   std::vector<Complex<double>> ends;
   for (int i = 0; i < uavs; ++i) {
-    UavSpec a;
-    a.id = "U" + std::to_string(i);
-    a.min_turn_radius = 30;
-    a.safety_margin = 5;
-    const double y = 60.0 * i;
-    const double chord = base * u(0.92, 1.08), direction = u(-0.3, 0.3);
-    a.start = {0, y, u(-0.4, 0.4) + direction};
-    a.goal = {chord * std::cos(direction), y + chord * std::sin(direction), u(-0.4, 0.4) + direction};
-    a.start_heading_deg = a.start.heading / degree;
-    a.goal_heading_deg = a.goal.heading / degree;
-    a.start_z = 80 + u(-20, 20);
-    a.goal_z = a.start_z + u(-0.6, 0.6) * chord * std::tan(15 * degree);
-    ends.push_back({a.start.x, a.start.y});
-    ends.push_back({a.goal.x, a.goal.y});
-    s.uavs.push_back(a);
+    s.uavs.push_back(lane_uav(u, i, 60.0 * i, base, {0.3, 0.4, 0.6}));
+    ends.push_back({s.uavs.back().start.x, s.uavs.back().start.y});
+    ends.push_back({s.uavs.back().goal.x, s.uavs.back().goal.y});
   }
   s.separation = 10;
   const int prisms = 10 + (index % 50) * 190 / 49;
@@ -112,9 +113,7 @@ Scenario target_fleet(std::uint64_t seed, int index) {
           return std::hypot(e.re - cx, e.im - cy) < r * std::sqrt(2.0) + 5 + 10;
         }))
       continue;
-    if (j % 2 == 0) s.zones.push_back(DiscZone{{cx, cy}, r});
-    else s.zones.push_back(PolygonZone{{{cx - r, cy - r}, {cx + r, cy - r}, {cx + r, cy + r}, {cx - r, cy + r}}});
-    s.zone_ids.push_back("Z" + std::to_string(j));
+    add_footprint(s, j, cx, cy, r);
     s.zone_altitudes.push_back(range);
     ++j;
   }
