@@ -29,6 +29,9 @@ constexpr int kViaBisections = 30;
 // The via pose's skeleton is aimed at these fractions of the target in turn: the refined chain
 // comes out a little longer than its skeleton, and stretching it shorter is what can fail.
 constexpr double kViaAims[] = {1, 0.995, 0.99, 0.98};
+// A leg whose Dubins skeletons all cross a zone in its way starts from detours pushed out by
+// these fractions of its chord instead.
+constexpr double kDetourReaches[] = {0.25, 0.5};
 
 double rounded_length(std::span<const SpatialPHQuintic<double>> path) { return round_to_nearest(spatial_chain_length(path)); }
 
@@ -107,6 +110,43 @@ struct ClimbAndLevel::Variant {
     return bending + std::max(0.0, wanted - level->clearance_estimate(segment)) / rho;
   }
 
+  // The level leg's via pose pushed out by h to `side` (+1: left) from the middle of its chord.
+  Pose via(double side, double h) const {
+    const Pose from = level->spec().start, to = level->spec().goal;
+    const double dx = to.x - from.x, dy = to.y - from.y, chord = std::hypot(dx, dy);
+    return Pose{from.x + dx / 2 - side * h * dy / chord, from.y + dy / 2 + side * h * dx / chord, std::atan2(dy, dx)};
+  }
+  double chord() const {
+    const Pose from = level->spec().start, to = level->spec().goal;
+    return std::hypot(to.x - from.x, to.y - from.y);
+  }
+  double skeleton_length(double side, double h) const {
+    const double radius = kSkeletonInflation * spec.min_turn_radius;
+    const Pose v = via(side, h);
+    return dubins_shortest_path(level->spec().start, v, radius).length() + dubins_shortest_path(v, level->spec().goal, radius).length();
+  }
+  // The offset whose skeleton has length `aim` (bisected), nullopt for a closed leg or none found.
+  std::optional<double> detour_offset(double side, double aim) const {
+    if (!(chord() > 0)) return std::nullopt;
+    double lo = 0, hi = chord() / 4;
+    for (int k = 0; k < 20 && skeleton_length(side, hi) < aim; ++k) hi *= 2;
+    if (skeleton_length(side, hi) < aim) return std::nullopt;
+    for (int k = 0; k < kViaBisections; ++k) ((skeleton_length(side, (lo + hi) / 2) < aim) ? lo : hi) = (lo + hi) / 2;
+    return hi;
+  }
+  // The detour's chain (start curvature pinned at 0), refined towards `target` or, without one,
+  // to the shortest at zero excess.
+  std::optional<ChainCandidate> detour_chain(double side, double h, std::optional<double> target) const {
+    const Pose poses[] = {level->spec().start, via(side, h), level->spec().goal};
+    auto knots = route_knots(poses, kSkeletonInflation * spec.min_turn_radius);
+    if (!knots) return std::nullopt;
+    knots->front().kappa = 0;
+    auto chain = fit_chain(std::move(*knots), kappa_max());
+    if (!chain) return std::nullopt;
+    const SegmentExcess e = [this](const PHQuintic<double>& seg) { return excess(seg); };
+    return refine_chain(*chain, kappa_max(), spec.min_turn_radius, e, target, {.fits = kRefineFits, .pin_start_curvature = true});
+  }
+
   SpatialPath assemble(const ChainCandidate& level_chain) const {
     SpatialPath path = climb;
     for (const auto& s : level_chain.segments) path.push_back(SpatialPHQuintic<double>::from_planar(s, spec.goal_z));
@@ -168,6 +208,18 @@ ClimbAndLevel::ClimbAndLevel(const UavSpec& spec, const ZonesAt& zones_at, Accep
       if (!joints_hold(path, v->kappa_max()) || !accepts_(path)) continue;
       v->anchors.push_back(std::move(*chain));
     }
+    // No skeleton of the six words clears the zones in the way: detours around them, either side.
+    for (double side : {1.0, -1.0})
+      for (double reach : kDetourReaches) {
+        if (!v->anchors.empty()) break;
+        auto chain = v->detour_chain(side, reach * v->chord(), std::nullopt);
+        if (!chain) continue;
+        double total = 0;
+        for (const auto& seg : chain->segments) total += excess(seg);
+        if (total > 0) continue;
+        const SpatialPath path = v->assemble(*chain);
+        if (joints_hold(path, v->kappa_max()) && accepts_(path)) v->anchors.push_back(std::move(*chain));
+      }
     std::stable_sort(v->anchors.begin(), v->anchors.end(),
                      [](const ChainCandidate& a, const ChainCandidate& b) { return a.length < b.length; });
     if (v->anchors.size() > kAnchors) v->anchors.resize(kAnchors);
@@ -207,32 +259,13 @@ std::vector<SpatialPath> ClimbAndLevel::paths_of_length(double length, int count
     }
     // Further: a detour through a via pose pushed out sideways from the middle of the level leg
     // (uav_problem.cpp's primitive), its offset bisected until the skeleton has the length.
-    const Pose from = v->level->spec().start, to = v->level->spec().goal;
-    const double dx = to.x - from.x, dy = to.y - from.y, chord = std::hypot(dx, dy);
-    if (!(chord > 0)) continue;
-    const double radius = kSkeletonInflation * rho;
     for (double side : {1.0, -1.0})
       for (double aim : kViaAims) {
         if (static_cast<int>(out.size()) >= count) return out;
         const std::size_t before = out.size();
-        const auto via = [&](double h) {
-          return Pose{from.x + dx / 2 - side * h * dy / chord, from.y + dy / 2 + side * h * dx / chord, std::atan2(dy, dx)};
-        };
-        const auto skeleton_length = [&](double h) {
-          return dubins_shortest_path(from, via(h), radius).length() + dubins_shortest_path(via(h), to, radius).length();
-        };
-        double lo = 0, hi = chord / 4;
-        for (int k = 0; k < 20 && skeleton_length(hi) < aim * target; ++k) hi *= 2;
-        if (skeleton_length(hi) < aim * target) continue;
-        for (int k = 0; k < kViaBisections; ++k) ((skeleton_length((lo + hi) / 2) < aim * target) ? lo : hi) = (lo + hi) / 2;
-        const Pose poses[] = {from, via(hi), to};
-        auto knots = route_knots(poses, radius);
-        if (!knots) continue;
-        knots->front().kappa = 0;
-        auto chain = fit_chain(std::move(*knots), v->kappa_max());
-        if (!chain) continue;
-        *chain = refine_chain(*chain, v->kappa_max(), rho, excess, target, {.fits = kRefineFits, .pin_start_curvature = true});
-        take(*chain);
+        const auto h = v->detour_offset(side, aim * target);
+        if (!h) continue;
+        if (auto chain = v->detour_chain(side, *h, target)) take(*chain);
         if (out.size() > before) break;  // one path per side
       }
   }
