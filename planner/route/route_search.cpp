@@ -348,7 +348,7 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
   // (every zone when fewer routes are found), until neither adds one: then every route of length
   // up to the count-th lies among the zones searched and keeps the clearance from the others, so
   // the routes are those the search among all zones finds (their classes are signed over all
-  // zones); and a way closed among fewer zones is closed among all.
+  // zones). Without a route every zone joins, so a blockage is named by the search among all.
   const double tested = clearance * (1 - kTangentSlack);
   std::vector<std::array<double, 4>> boxes;
   for (const Zone& z : zones) boxes.push_back(grown_box(z, clearance));
