@@ -67,7 +67,6 @@ constexpr int kWidenings = 8;
 constexpr double kWidening = 1.02;
 constexpr int kWideningSteps = 20;
 
-// The start, the route's corners as via poses, the goal.
 // Each via pose (not the ends) moved along its normal, within `reach`, to where the clearance
 // estimate is largest, capped at `enough` (the smallest such move): a route hugs a zone at
 // its search clearance, and in a gap as narrow as the margin allows a chain through that
@@ -101,7 +100,8 @@ void centre_via_poses(std::vector<Pose>& poses, const ZoneIndex& zones, double r
   }
 }
 
-// merge_spacing, merge_turn: as via_poses (0: a pose at every corner).
+// The start, the route's corners as via poses, the goal; merge_spacing, merge_turn: as
+// via_poses (0: a pose at every corner).
 std::vector<Pose> route_poses(const Route& route, const Pose& from, const Pose& to, double merge_spacing = 0,
                               double merge_turn = 0) {
   std::vector<Pose> poses{from};
