@@ -18,12 +18,17 @@ using P = Complex<double>;
 
 double length(const P& a) { return std::hypot(a.re, a.im); }
 
-double point_segment_distance(const P& p, const P& a, const P& b) {
+// From the nearest point of segment a-b to p.
+P from_segment(const P& p, const P& a, const P& b) {
   const P e = b - a;
   const double len2 = norm2(e);
   const double t = len2 > 0 ? std::clamp(dot(p - a, e) / len2, 0.0, 1.0) : 0.0;
-  return length(p - (a + t * e));
+  return p - (a + t * e);
 }
+
+double point_segment_distance(const P& p, const P& a, const P& b) { return length(from_segment(p, a, b)); }
+// Squared: the visibility tests compare it with a squared clearance (no hypot in their loops).
+double point_segment_distance2(const P& p, const P& a, const P& b) { return norm2(from_segment(p, a, b)); }
 
 bool segments_cross(const P& a, const P& b, const P& c, const P& d) {
   const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
@@ -40,16 +45,20 @@ bool inside_polygon(const P& p, const std::vector<P>& v) {
 
 // Does the segment a-b keep `clearance` from the zone?
 bool keeps_clear(const P& a, const P& b, const Zone& zone, double clearance) {
-  if (const auto* d = std::get_if<DiscZone>(&zone)) return point_segment_distance(d->center, a, b) >= d->radius + clearance;
+  if (const auto* d = std::get_if<DiscZone>(&zone)) {
+    const double reach = d->radius + clearance;
+    return point_segment_distance2(d->center, a, b) >= reach * reach;
+  }
   const auto& v = std::get<PolygonZone>(zone).vertices;
   if (inside_polygon(a, v)) return false;
+  const double clearance2 = clearance * clearance;
   for (std::size_t i = 0; i < v.size(); ++i) {
     const P& c = v[i];
     const P& d = v[(i + 1) % v.size()];
     if (segments_cross(a, b, c, d)) return false;
-    const double gap = std::min({point_segment_distance(c, a, b), point_segment_distance(d, a, b),
-                                 point_segment_distance(a, c, d), point_segment_distance(b, c, d)});
-    if (gap < clearance) return false;
+    const double gap2 = std::min({point_segment_distance2(c, a, b), point_segment_distance2(d, a, b),
+                                  point_segment_distance2(a, c, d), point_segment_distance2(b, c, d)});
+    if (gap2 < clearance2) return false;
   }
   return true;
 }
@@ -66,17 +75,32 @@ constexpr long kMaxSettled = 200000;
 struct Node {
   P at;
   int zone;  // the zone whose inflation it circumscribes; -1 for the start and the goal
+  // The nodes before and after it on its zone's circumscribing polygon, where that polygon is
+  // convex (indices into inflation_nodes' output; -1: none).
+  int prev = -1, next = -1;
 };
+
+// Gives each of nodes[first..] (one zone's, in order round its convex polygon) its neighbours.
+void link_polygon(std::vector<Node>& nodes, std::size_t first) {
+  const std::size_t m = nodes.size() - first;
+  if (m < 3) return;
+  for (std::size_t k = 0; k < m; ++k) {
+    nodes[first + k].prev = static_cast<int>(first + (k + m - 1) % m);
+    nodes[first + k].next = static_cast<int>(first + (k + 1) % m);
+  }
+}
 
 std::vector<Node> inflation_nodes(std::span<const Zone> zones, double clearance) {
   std::vector<Node> out;
   for (int z = 0; z < static_cast<int>(zones.size()); ++z) {
+    const std::size_t first = out.size();
     if (const auto* d = std::get_if<DiscZone>(&zones[z])) {
       const double r = (d->radius + clearance) / std::cos(std::numbers::pi / kDiscSides);
       for (int k = 0; k < kDiscSides; ++k) {
         const double a = 2 * std::numbers::pi * k / kDiscSides;
         out.push_back({d->center + P(r * std::cos(a), r * std::sin(a)), z});
       }
+      link_polygon(out, first);
       continue;
     }
     const auto& v = std::get<PolygonZone>(zones[z]).vertices;
@@ -84,6 +108,7 @@ std::vector<Node> inflation_nodes(std::span<const Zone> zones, double clearance)
     double area = 0;
     for (std::size_t i = 0; i < n; ++i) area += cross(v[i], v[(i + 1) % n]);
     const double orientation = area > 0 ? 1 : -1;  // counter-clockwise: outer normals on the right of edges
+    bool convex = true;
     const auto outer_normal_angle = [&](const P& a, const P& b) {
       const P e = b - a;
       return std::atan2(-orientation * e.re, orientation * e.im);
@@ -91,7 +116,9 @@ std::vector<Node> inflation_nodes(std::span<const Zone> zones, double clearance)
     for (std::size_t i = 0; i < n; ++i) {
       const P& prev = v[(i + n - 1) % n];
       const P& next = v[(i + 1) % n];
-      if (orientation * cross(v[i] - prev, next - v[i]) <= 0) continue;  // reflex or straight: no corner outside
+      const double turning = orientation * cross(v[i] - prev, next - v[i]);
+      convex = convex && turning >= 0;
+      if (turning <= 0) continue;  // reflex or straight: no corner outside
       const double from = outer_normal_angle(prev, v[i]);
       double turn = outer_normal_angle(v[i], next) - from;
       while (turn <= 0) turn += 2 * std::numbers::pi;
@@ -103,8 +130,20 @@ std::vector<Node> inflation_nodes(std::span<const Zone> zones, double clearance)
         out.push_back({v[i] + P(r * std::cos(a), r * std::sin(a)), z});
       }
     }
+    if (convex) link_polygon(out, first);
   }
   return out;
+}
+
+// Does the line from node `at` towards `toward` leave both its polygon neighbours on one side?
+// A shortest route of a class (pulled taut) bends only where its edges are so tangent to a
+// zone's polygon, so the search skips the other edges without testing their visibility.
+bool tangent_at(const P& at, const P& prev, const P& next, const P& toward) {
+  const P d = toward - at;
+  const double a = cross(d, prev - at), b = cross(d, next - at);
+  // Along a polygon edge the cross product is 0 up to rounding.
+  const double slack = 1e-9 * length(d) * std::max(length(prev - at), length(next - at));
+  return !((a > slack && b < -slack) || (a < -slack && b > slack));
 }
 
 // The frame of the signature's rays: along the chord from start to goal (the start's x axis
@@ -242,9 +281,28 @@ RouteSearch search_among(const P& start, const P& goal, std::span<const Zone> al
     return true;
   };
   std::vector<Node> nodes{{start, -1}, {goal, -1}};
-  for (const Node& n : inflation_nodes(zones, clearance))
-    if (clear_of_all(n.at, n.at)) nodes.push_back(n);
+  const std::vector<Node> inflation = inflation_nodes(zones, clearance);
+  std::vector<bool> kept(inflation.size());
+  for (std::size_t k = 0; k < inflation.size(); ++k) kept[k] = clear_of_all(inflation[k].at, inflation[k].at);
+  // Each node's polygon neighbours, where both are nodes too (beside a dropped one, in a gap
+  // between overlapping inflations, every edge is searched).
+  std::vector<std::pair<P, P>> neighbours{{}, {}};
+  std::vector<bool> has_neighbours{false, false};
+  for (std::size_t k = 0; k < inflation.size(); ++k) {
+    if (!kept[k]) continue;
+    const Node& node = inflation[k];
+    nodes.push_back(node);
+    const bool linked = node.prev >= 0 && kept[node.prev] && kept[node.next];
+    has_neighbours.push_back(linked);
+    neighbours.push_back(linked ? std::pair{inflation[node.prev].at, inflation[node.next].at} : std::pair<P, P>{});
+  }
   const std::size_t n = nodes.size();
+  const auto tangent = [&](std::size_t i, std::size_t j) {
+    const auto at = [&](std::size_t k, std::size_t other) {
+      return !has_neighbours[k] || tangent_at(nodes[k].at, neighbours[k].first, neighbours[k].second, nodes[other].at);
+    };
+    return at(i, j) && at(j, i);
+  };
   std::vector<signed char> seen(n * n, -1);  // the edge tests, made as the search needs them
   const auto visible = [&](std::size_t i, std::size_t j) {
     signed char& s = seen[std::min(i, j) * n + std::max(i, j)];
@@ -297,7 +355,8 @@ RouteSearch search_among(const P& start, const P& goal, std::span<const Zone> al
       continue;
     }
     for (std::size_t j = 1; j < n; ++j) {
-      if (j == label.node || static_cast<int>(at_node[j].size()) >= count || !visible(label.node, j)) continue;
+      if (j == label.node || static_cast<int>(at_node[j].size()) >= count || !tangent(label.node, j) || !visible(label.node, j))
+        continue;
       const double g = label.g + leg(nodes[label.node].at, nodes[j].at, label.node == 0, j == 1);
       open.push({g + length(goal - nodes[j].at), pushed++, Label{g, j, self}});
     }
