@@ -175,30 +175,66 @@ struct KnotVariables {
     if (v == 0) return !pin_start_curvature;
     return v % 4 == 0 || (v / 4 > 0 && v / 4 + 1 < knots);
   }
-  void move(std::vector<Knot>& k, std::size_t v, double h) const {
-    Knot& knot = k[v / 4];
+  Knot moved(Knot knot, std::size_t v, double h) const {
     switch (v % 4) {
       case 0: knot.kappa += h / radius; break;
       case 1: knot.pose.x += h * radius; break;
       case 2: knot.pose.y += h * radius; break;
       default: knot.pose.heading += h; break;
     }
+    return knot;
   }
 };
 
-double total_excess(const ChainCandidate& c, const SegmentExcess& excess) {
-  double e = 0;
-  for (const auto& s : c.segments) e += excess(s);
-  return e;
-}
+// A chain with each segment's exact length and excess: a move of one knot refits and measures
+// again only the two segments that meet there (the others are the same curves).
+struct MeasuredChain {
+  ChainCandidate chain;
+  std::vector<Rational> lengths;
+  std::vector<double> excess;
+  double total_excess = 0;
 
-}  // namespace
+  MeasuredChain(ChainCandidate c, const SegmentExcess& measure) : chain(std::move(c)) {
+    for (const auto& s : chain.segments) {
+      lengths.push_back(s.convert<Rational>().arc_length());
+      excess.push_back(measure(s));
+    }
+    total_excess = sum_excess();
+  }
+  double sum_excess() const {
+    double e = 0;
+    for (double x : excess) e += x;
+    return e;
+  }
+  // Variable v moved by h; nullopt when a segment at its knot loses its solution (Newton from the
+  // old speeds, as fit_chain's warm start).
+  std::optional<MeasuredChain> moved(const KnotVariables& vars, std::size_t v, double h, double kappa_limit,
+                                     const SegmentExcess& measure) const {
+    const std::size_t k = v / 4;
+    MeasuredChain out = *this;
+    out.chain.knots[k] = vars.moved(chain.knots[k], v, h);
+    for (std::size_t i = k == 0 ? 0 : k - 1; i <= k && i + 1 < chain.knots.size(); ++i) {
+      const auto seg = fit_segment(out.chain.knots[i], out.chain.knots[i + 1], kappa_limit, &chain.fits[i]);
+      if (!seg) return std::nullopt;
+      out.chain.fits[i] = *seg;
+      out.chain.segments[i] = seg->curve;
+      out.lengths[i] = seg->curve.convert<Rational>().arc_length();
+      out.excess[i] = measure(seg->curve);
+    }
+    Rational length(0);
+    for (const Rational& l : out.lengths) length += l;
+    out.chain.length = round_to_nearest(length);
+    if (!std::isfinite(out.chain.length)) return std::nullopt;
+    out.total_excess = out.sum_excess();
+    return out;
+  }
+};
 
-ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double radius, const SegmentExcess& excess,
-                            std::optional<double> target_length, const RefineLimits& limits) {
-  const KnotVariables vars{chain.knots.size(), radius, limits.pin_start_curvature};
+// refine_chain on a measured chain.
+MeasuredChain refine_measured(MeasuredChain current, double kappa_limit, double radius, const SegmentExcess& excess,
+                              std::optional<double> target_length, const RefineLimits& limits) {
+  const KnotVariables vars{current.chain.knots.size(), radius, limits.pin_start_curvature};
   const auto objective = [&](const ChainCandidate& c) { return target_length ? std::abs(c.length - *target_length) : c.length; };
-  double current = total_excess(chain, excess);
   long fits = 0;
   for (double h = limits.step; h >= limits.min_step && fits < limits.fits;) {
     bool improved = false;
@@ -210,14 +246,11 @@ ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double rad
         // excess often falls a long way along one variable: small steps alone crawl there).
         for (double step = h; fits < limits.fits; step *= 2) {
           ++fits;
-          std::vector<Knot> knots = chain.knots;
-          vars.move(knots, v, sign * step);
-          const auto next = fit_chain(std::move(knots), kappa_limit, &chain);
+          auto next = current.moved(vars, v, sign * step, kappa_limit, excess);
           if (!next) break;
-          const double e = total_excess(*next, excess);
-          if (!(e < current || (e == 0 && current == 0 && objective(*next) < objective(chain)))) break;
-          chain = *next;
-          current = e;
+          const double e = next->total_excess, e_now = current.total_excess;
+          if (!(e < e_now || (e == 0 && e_now == 0 && objective(next->chain) < objective(current.chain)))) break;
+          current = std::move(*next);
           improved = moved = true;
         }
         if (moved) break;
@@ -225,51 +258,53 @@ ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double rad
     }
     if (!improved) h /= 2;
   }
-  return chain;
+  return current;
+}
+
+}  // namespace
+
+ChainCandidate refine_chain(ChainCandidate chain, double kappa_limit, double radius, const SegmentExcess& excess,
+                            std::optional<double> target_length, const RefineLimits& limits) {
+  return refine_measured(MeasuredChain(std::move(chain), excess), kappa_limit, radius, excess, target_length, limits).chain;
 }
 
 std::optional<ChainCandidate> solve_chain_length(const ChainCandidate& chain, double target, double tolerance,
                                                  double kappa_limit, double radius, const SegmentExcess& excess,
                                                  bool pin_start_curvature) {
-  if (total_excess(chain, excess) > 0) return std::nullopt;
-  const ChainCandidate near = refine_chain(chain, kappa_limit, radius, excess, target,
-                                           {.min_step = 1e-4, .pin_start_curvature = pin_start_curvature});
-  if (std::abs(near.length - target) <= tolerance * target) return near;
+  MeasuredChain given(chain, excess);
+  if (given.total_excess > 0) return std::nullopt;
+  const MeasuredChain near = refine_measured(std::move(given), kappa_limit, radius, excess, target,
+                                             {.min_step = 1e-4, .pin_start_curvature = pin_start_curvature});
+  if (std::abs(near.chain.length - target) <= tolerance * target) return near.chain;
   // The last stretch along one knot variable, by a safeguarded secant (Illinois) on its offset:
   // the variables the length depends on most first, until one reaches the target at zero excess.
-  const KnotVariables vars{near.knots.size(), radius, pin_start_curvature};
+  const KnotVariables vars{near.chain.knots.size(), radius, pin_start_curvature};
   constexpr double kProbe = 1e-4;
   std::vector<std::pair<double, std::size_t>> slopes;  // (slope, variable)
   for (std::size_t v = 0; v < vars.count(); ++v) {
     if (!vars.movable(v)) continue;
-    std::vector<Knot> knots = near.knots;
-    vars.move(knots, v, kProbe);
-    if (const auto probe = fit_chain(std::move(knots), kappa_limit, &near)) {
-      const double slope = (probe->length - near.length) / kProbe;
+    if (const auto probe = near.moved(vars, v, kProbe, kappa_limit, excess)) {
+      const double slope = (probe->chain.length - near.chain.length) / kProbe;
       if (slope != 0 && std::isfinite(slope)) slopes.emplace_back(slope, v);
     }
   }
   std::stable_sort(slopes.begin(), slopes.end(), [](const auto& a, const auto& b) { return std::abs(a.first) > std::abs(b.first); });
-  const double f_lo = near.length - target;
+  const double f_lo = near.chain.length - target;
   for (const auto& [slope, variable] : slopes) {
-    const auto at = [&, variable = variable](double h) {
-      std::vector<Knot> knots = near.knots;
-      vars.move(knots, variable, h);
-      return fit_chain(std::move(knots), kappa_limit, &near);
-    };
+    const auto at = [&, variable = variable](double h) { return near.moved(vars, variable, h, kappa_limit, excess); };
     // A bracket: the step the slope predicts, widened until the length passes the target.
     double h_hi = -f_lo / slope, f_hi = 0;
-    std::optional<ChainCandidate> hi;
+    std::optional<MeasuredChain> hi;
     for (int k = 0; k < 8; ++k, h_hi *= 2) {
       hi = at(h_hi);
       if (!hi) break;
-      f_hi = hi->length - target;
+      f_hi = hi->chain.length - target;
       if ((f_hi < 0) != (f_lo < 0)) break;
     }
     if (!hi || (f_hi < 0) == (f_lo < 0)) continue;
     const auto solved = solve_by_secant(0.0, f_lo, h_hi, f_hi, tolerance * target, at,
-                                        [&](const ChainCandidate& c) { return c.length - target; });
-    if (solved && total_excess(*solved, excess) == 0) return solved;
+                                        [&](const MeasuredChain& c) { return c.chain.length - target; });
+    if (solved && solved->total_excess == 0) return solved->chain;
   }
   return std::nullopt;
 }
