@@ -95,6 +95,39 @@ std::optional<std::vector<Knot>> route_knots(std::span<const Pose> poses, double
   return knots;
 }
 
+std::vector<Pose> turnable_poses(std::span<const Pose> poses, double radius) {
+  constexpr int kViaHeadings = 32;
+  std::vector<Pose> kept{poses.front()};
+  for (std::size_t k = 1; k + 1 < poses.size(); ++k)
+    if (std::hypot(poses[k].x - kept.back().x, poses[k].y - kept.back().y) >= 0.5 * radius) kept.push_back(poses[k]);
+  kept.push_back(poses.back());
+  // Candidate headings of pose k: its own first (the ends have only it), then a spread.
+  const auto heading = [&](std::size_t k, int h) {
+    return h == 0 ? kept[k].heading : 2 * std::numbers::pi * (h - 1) / kViaHeadings;
+  };
+  const auto candidates = [&](std::size_t k) { return k == 0 || k + 1 == kept.size() ? 1 : kViaHeadings + 1; };
+  const auto leg = [&](std::size_t k, int h_from, int h_to) {
+    const Pose a{kept[k].x, kept[k].y, heading(k, h_from)}, b{kept[k + 1].x, kept[k + 1].y, heading(k + 1, h_to)};
+    return dubins_shortest_path(a, b, radius).length();
+  };
+  std::vector<std::vector<double>> cost(kept.size());
+  std::vector<std::vector<int>> from(kept.size());
+  cost[0] = {0.0};
+  from[0] = {0};
+  for (std::size_t k = 1; k < kept.size(); ++k) {
+    cost[k].assign(candidates(k), INFINITY);
+    from[k].assign(candidates(k), 0);
+    for (int h = 0; h < candidates(k); ++h)
+      for (int g = 0; g < candidates(k - 1); ++g)
+        if (const double c = cost[k - 1][g] + leg(k - 1, g, h); c < cost[k][h]) cost[k][h] = c, from[k][h] = g;
+  }
+  for (std::size_t k = kept.size() - 1, h = 0; k > 0; --k) {
+    h = from[k][h];
+    kept[k - 1].heading = heading(k - 1, static_cast<int>(h));
+  }
+  return kept;
+}
+
 namespace {
 
 // fit_chain on the knots as given.

@@ -41,6 +41,13 @@ std::optional<std::vector<Knot>> skeleton_knots(const Pose& from, const Pose& to
 // legs' curvatures there.
 std::optional<std::vector<Knot>> route_knots(std::span<const Pose> poses, double radius, const JointPattern& pattern = {});
 
+// `poses` (start, via poses, goal) without the via poses nearer than radius / 2 to the pose kept
+// before them, and with the via poses' headings chosen so that the Dubins legs of radius `radius`
+// through them are shortest in all (a dynamic programme over each pose's own heading and 32 more):
+// a route's corners round a zone smaller than the turn radius, headed along the route, make each
+// leg a loop.
+std::vector<Pose> turnable_poses(std::span<const Pose> poses, double radius);
+
 struct ChainCandidate {
   std::vector<Knot> knots;
   std::vector<G2HermiteSegment> fits;  // one per segment (its speeds: the warm start of later fits)

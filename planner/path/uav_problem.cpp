@@ -265,6 +265,14 @@ std::optional<Candidate> UavProblem::shortest_chain(ChainSearch search) const {
           routes.push_back({std::move(every), index});
         }
       }
+    // Then each with its via headings turnable (their Dubins legs no loops), where that changes it.
+    for (std::size_t k = 0, given = routes.size(); k < given; ++k) {
+      std::vector<Pose> turnable = turnable_poses(routes[k].poses, kSkeletonInflation * rho);
+      const bool same = turnable.size() == routes[k].poses.size() &&
+                        std::equal(turnable.begin(), turnable.end(), routes[k].poses.begin(),
+                                   [](const Pose& a, const Pose& b) { return a.x == b.x && a.y == b.y && a.heading == b.heading; });
+      if (!same) routes.push_back({std::move(turnable), routes[k].route});
+    }
   }
   // Skeletons in the order they tend to give short chains (the routes around zones first, then
   // the shortest Dubins word of a slightly larger radius, ...): the first certified chain within
