@@ -338,6 +338,52 @@ TEST(Planner, LongCrossingThreadsSmallZonesNearItsChord) {
   EXPECT_LE(r.uavs[0].segments.size(), 8u);  // a few segments per zone passed, not a cusp per leg
 }
 
+TEST(Planner, UavWhoseRouteWrapsZonesSmallerThanItsTurnNearTheGoalPlans) {
+  // A lone UAV of a generated cluttered fleet (cluttered_fleet.h, seed 36): its routes wrap discs
+  // smaller than the turn radius close to the goal, and their corners headed along the route
+  // made every Dubins leg a loop (no certified chain). The fleet's known solution flies it
+  // certified at 54.716216, so the least length is at most that; the Dubins length is a bound.
+  const Scenario s = load_scenario(std::string(PHPLAN_TEST_DATA) + "/small-zone-near-goal.json");
+  const PlanReport r = plan_scenario(s, {PlanMode::optimal, {}});
+  ASSERT_NO_FATAL_FAILURE(expect_solved_and_verified(s, r));
+  const UavSpec& u = s.uavs[0];
+  EXPECT_GE(*r.common_length, dubins_shortest_path(u.start, u.goal, u.min_turn_radius).length());
+  EXPECT_LE(*r.common_length, 54.716216262934516);
+}
+
+TEST(Skeleton, TurnablePosesAreTheLeastDubinsLengthOverTheirHeadings) {
+  // Brute force over the same candidates (each via pose's own heading and 32 spread ones):
+  // poses round a disc of radius 0.8 r, headed along it, and one pose too near to keep.
+  const double r = 3;
+  std::vector<Pose> poses{{0, -6, 0}};
+  for (double a : {-0.9, 0.0, 0.9}) poses.push_back({2.4 * std::sin(a), -2.4 * std::cos(a), a});
+  poses.insert(poses.begin() + 2, Pose{poses[1].x + 0.4 * r, poses[1].y, 0.3});  // 0.4 r from the one before
+  poses.push_back({8, 6, 1.2});
+  const std::vector<Pose> turnable = turnable_poses(poses, r);
+  ASSERT_EQ(turnable.size(), poses.size() - 1);
+  const auto total = [&](const std::vector<Pose>& p) {
+    double sum = 0;
+    for (std::size_t k = 0; k + 1 < p.size(); ++k) sum += dubins_shortest_path(p[k], p[k + 1], r).length();
+    return sum;
+  };
+  std::vector<Pose> kept{poses[0], poses[1], poses[3], poses[4], poses[5]};
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    EXPECT_EQ(turnable[k].x, kept[k].x);
+    EXPECT_EQ(turnable[k].y, kept[k].y);
+  }
+  double best = INFINITY;
+  std::vector<Pose> trial = kept;
+  const auto heading = [&](std::size_t k, int h) { return h == 0 ? kept[k].heading : 2 * std::numbers::pi * (h - 1) / 32; };
+  for (int a = 0; a <= 32; ++a)
+    for (int b = 0; b <= 32; ++b)
+      for (int c = 0; c <= 32; ++c) {
+        trial[1].heading = heading(1, a), trial[2].heading = heading(2, b), trial[3].heading = heading(3, c);
+        best = std::min(best, total(trial));
+      }
+  EXPECT_NEAR(total(turnable), best, 1e-9 * best);
+  EXPECT_LT(total(turnable), total(kept) - 2 * std::numbers::pi * r);  // the headings along the disc loop
+}
+
 TEST(Planner, FleetWhoseRoutesDifferOneAndAHalfFoldPlansAtTheLongerLength) {
   // A flies 30 over open ground; B's straight line is cut by a wall it must go over (its route
   // about 1.6 times A's chord): A is stretched to B's length, both certified, separation too.
