@@ -307,7 +307,7 @@ std::optional<ChainCandidate> solve_chain_length(const ChainCandidate& chain, do
   MeasuredChain given(chain, excess);
   if (given.total_excess > 0) return std::nullopt;
   const MeasuredChain near = refine_measured(std::move(given), kappa_limit, radius, excess, target,
-                                             {.min_step = 1e-4, .pin_start_curvature = pin_start_curvature});
+                                             {.min_step = 1e-4, .fits = 6000, .pin_start_curvature = pin_start_curvature});
   if (std::abs(near.chain.length - target) <= tolerance * target) return near.chain;
   // The last stretch along one knot variable, by a safeguarded secant (Illinois) on its offset:
   // the variables the length depends on most first, until one reaches the target at zero excess.
