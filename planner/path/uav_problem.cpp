@@ -353,7 +353,13 @@ std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double t
     const auto exact = solve_chain_length(chain, target, kCommonLengthTolerance, kappa_max(), rho, excess);
     return exact ? certified_chain(*exact) : std::nullopt;
   };
-  if (c.chain && keep(solved(*c.chain))) return found;
+  if (c.chain) {
+    // The certified chain is its own length's; one certified with its estimated excess a little
+    // above 0 (the estimates' margin) is refined to zero excess on the way to the target.
+    if (std::abs(c.length - target) <= kCommonLengthTolerance * target && keep(c)) return found;
+    const bool clear = total_chain_excess(*c.chain, excess) == 0;
+    if (keep(solved(clear ? *c.chain : refine_chain(*c.chain, kappa_max(), rho, excess, target)))) return found;
+  }
   // A detour: a via pose on the path (at half, then a third and two thirds of its length, then
   // the middle of the chord), heading along it, pushed out along the normal (either side), its
   // offset bisected until the skeleton (Dubins legs of kDetourRadii) is nearly the target long;
@@ -462,14 +468,16 @@ std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double t
     if (keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
   }
   // The other route classes around the zones (longer ways round), each refined towards the
-  // target and solved to it.
+  // target and solved to it: on its via poses, then on them turnable (as shortest_chain).
   for (const Route& r : routes_around_zones().routes) {
     if (r.corners.empty() || r.length > target) continue;
     std::vector<Pose> poses = route_poses(r, from, to, kWrapSpacing * rho, kWrapTurn);
     centre_via_poses(poses, zones_, kViaReach * rho, spec_.safety_margin + kViaRoom * rho);
-    const auto knots = route_knots(poses, radius);
-    const auto chain = knots ? fit_chain(*knots, kappa_max()) : std::nullopt;
-    if (chain && keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
+    for (const std::vector<Pose>& via : {poses, turnable_poses(poses, radius)}) {
+      const auto knots = route_knots(via, radius);
+      const auto chain = knots ? fit_chain(*knots, kappa_max()) : std::nullopt;
+      if (chain && keep(solved(refine_chain(*chain, kappa_max(), rho, excess, target)))) return found;
+    }
   }
   return found;
 }

@@ -19,6 +19,7 @@
 #include <CGAL/FPU.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -349,6 +350,20 @@ TEST(Planner, UavWhoseRouteWrapsZonesSmallerThanItsTurnNearTheGoalPlans) {
   const UavSpec& u = s.uavs[0];
   EXPECT_GE(*r.common_length, dubins_shortest_path(u.start, u.goal, u.min_turn_radius).length());
   EXPECT_LE(*r.common_length, 54.716216262934516);
+}
+
+TEST(Planner, UavWhoseChainSetsTheCommonLengthFliesIt) {
+  // Two UAVs of a generated cluttered fleet (seed 27): U6's shortest certified chain sets the
+  // common length, but its sampled excess is a little above 0 (the estimates' margin), which the
+  // length solver refused: U6 could not fly its own length, nor any longer one tried.
+  const Scenario s = load_scenario(std::string(PHPLAN_TEST_DATA) + "/chain-sets-the-length.json");
+  const PlanReport r = plan_scenario(s, {PlanMode::optimal, {}});
+  ASSERT_NO_FATAL_FAILURE(expect_solved_and_verified(s, r));
+  for (const UavSpec& u : s.uavs)
+    EXPECT_GE(*r.common_length, dubins_shortest_path(u.start, u.goal, u.min_turn_radius).length()) << u.id;
+  const auto six = std::find_if(r.uavs.begin(), r.uavs.end(), [](const UavReport& u) { return u.id == "U6"; });
+  ASSERT_NE(six, r.uavs.end());
+  EXPECT_GT(six->segments.size(), 1u);  // a chain: no single quintic clears its zones
 }
 
 TEST(Skeleton, TurnablePosesAreTheLeastDubinsLengthOverTheirHeadings) {
