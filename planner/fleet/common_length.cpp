@@ -165,18 +165,46 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
                                 const PlanOptions& options, const char* mode) {
   const std::size_t n = problems.size();
   const std::string searched = schedule.unit_equivalent() ? ": length " : ": arrival time ";
+  const bool chains = options.mode == PlanMode::optimal && options.chains;
+  // Building a chain costs more than solving a built one to another length (70-90 % of a
+  // swarm's plan time went to building chains, the same detours again at each length tried), so
+  // the chains an attempt builds are handed on: where no single quintic has the length, to the
+  // next attempt; the widening chains the best length flies, to the refinements.
+  struct Shapes {
+    std::vector<std::optional<Candidate>> built;   // per UAV: a chain where no single quintic has the length
+    std::vector<std::vector<Candidate>> widening;  // per UAV: the chains it was widened with
+  };
+  const auto solved_to = [&](std::size_t i, const std::vector<Candidate>& from, double length) {
+    std::vector<Candidate> out;
+    for (const Candidate& shape : from)
+      if (auto c = problems[i].chain_solved_to(*shape.chain, length)) out.push_back(std::move(*c));
+    return out;
+  };
   // One arrival time tried: every UAV solved to its length, then separation chosen and certified.
-  const auto attempt = [&](double time) {
+  // `thorough`: lengthening (every round of widening, with chains built); else a refinement.
+  const auto attempt = [&](double time, const Shapes& handed, Shapes& shapes, bool thorough) {
     CommonLength a;
     a.arrival_time = time;
     a.lengths = schedule.lengths(time);
     a.alternatives.resize(n);
     a.chosen.assign(n, 0);
+    shapes = {std::vector<std::optional<Candidate>>(n), std::vector<std::vector<Candidate>>(n)};
     std::string ids;
     for (std::size_t i = 0; i < n; ++i) {
-      a.alternatives[i] = solve_to(problems[i], anchors[i], a.lengths[i], separation > 0 ? kAlternatives : 1,
-                                   options.mode == PlanMode::optimal && options.chains);
-      if (a.alternatives[i].empty()) {
+      std::vector<Candidate> built;
+      if (handed.built[i]) built = solved_to(i, {*handed.built[i]}, a.lengths[i]);
+      auto& alternatives = a.alternatives[i];
+      alternatives = solve_to(problems[i], anchors[i], a.lengths[i], separation > 0 ? kAlternatives : 1,
+                              chains && built.empty());
+      // solve_to builds a chain only where no single quintic has the length (the shortest
+      // path's own chain it solves to every length itself).
+      if (built.empty() && !anchors[i].shortest.chain && alternatives.size() == 1 && alternatives.front().chain)
+        shapes.built[i] = alternatives.front();
+      for (Candidate& c : built) {
+        shapes.built[i] = c;
+        alternatives.push_back(std::move(c));
+      }
+      if (alternatives.empty()) {
         a.short_of.push_back(i);
         ids += (ids.empty() ? "" : ", ") + problems[i].spec().id;
       }
@@ -189,7 +217,7 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
     SeparatedChoice choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
     // The pairs some search of this attempt found in conflict (a later round's may not repeat them).
     std::set<std::pair<int, int>> deconflicted(choice.deconflicted.begin(), choice.deconflicted.end());
-    if (options.mode == PlanMode::optimal && options.chains) {
+    if (chains) {
       // Pairs that start closer than the separation conflict whatever their shapes.
       const auto apart_at_start = [&](int p, int q) {
         const Pose &from_p = problems[p].spec().start, &from_q = problems[q].spec().start;
@@ -197,21 +225,25 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
       };
       // Each search that finds no combination names the pairs it found in conflict; their UAVs
       // not yet widened get the chains, until a combination is found or no UAV is left (the
-      // backjumping search tests few pairs, so one round may not name them all).
+      // backjumping search tests few pairs, so one round may not name them all). A refinement
+      // widens in one round the UAVs whose chains are handed on, with those alone.
       std::vector<bool> widened(n, false);
-      while (choice.chosen.empty()) {
+      for (bool first_round = true; choice.chosen.empty() && (first_round || thorough); first_round = false) {
         std::vector<bool> widen(n, false);
         for (const auto& [p, q] : choice.deconflicted)
           if (apart_at_start(p, q)) widen[p] = widen[q] = true;
         bool more = false;
-        for (std::size_t i = 0; i < n; ++i)
-          if (widen[i] && !widened[i]) {
-            widened[i] = true;
-            for (Candidate& c : problems[i].chains_of_length(anchors[i].shortest, a.lengths[i], kShapeAlternatives)) {
-              a.alternatives[i].push_back(std::move(c));
-              more = true;
-            }
-          }
+        for (std::size_t i = 0; i < n; ++i) {
+          if (widened[i] || !(thorough ? widen[i] : !handed.widening[i].empty())) continue;
+          widened[i] = true;
+          std::vector<Candidate> found =
+              thorough ? problems[i].chains_of_length(anchors[i].shortest, a.lengths[i], kShapeAlternatives)
+                       : solved_to(i, handed.widening[i], a.lengths[i]);
+          if (found.empty()) continue;
+          shapes.widening[i] = found;
+          for (Candidate& c : found) a.alternatives[i].push_back(std::move(c));
+          more = true;
+        }
         if (!more) break;
         choice = choose_separated(a.alternatives, separation, stretch, schedule.speeds);
         deconflicted.insert(choice.deconflicted.begin(), choice.deconflicted.end());
@@ -235,20 +267,35 @@ CommonLength find_common_length(const std::vector<UavProblem>& problems, const s
   // Lengthening steps the last arrival, T + max offset (> 0 whatever the offsets; T itself
   // when there are none).
   const double latest = schedule.latest_offset();
-  CommonLength best = attempt(least);
+  // The shapes handed on: the last attempt's while none has worked, then the best one's flown.
+  Shapes handed{std::vector<std::optional<Candidate>>(n), std::vector<std::vector<Candidate>>(n)}, shapes;
+  const auto flown = [&](const CommonLength& at, const Shapes& from) {
+    Shapes out{from.built, std::vector<std::vector<Candidate>>(n)};
+    for (std::size_t i = 0; i < n; ++i)
+      for (const Candidate& w : from.widening[i])
+        if (w.chain == at.path(i).chain) out.widening[i] = {w};
+    return out;
+  };
+  CommonLength best = attempt(least, handed, shapes, true);
   if (best.ok()) return best;
   double failed = least;
   for (int round = 1; round <= kLengthenings; ++round) {
-    CommonLength next = attempt((least + latest) * std::pow(kLengthening, round) - latest);
+    std::swap(handed, shapes);
+    CommonLength next = attempt((least + latest) * std::pow(kLengthening, round) - latest, handed, shapes, true);
     const bool ok = next.ok();
     if (ok || round == kLengthenings) best = std::move(next);
     if (ok) break;
     failed = next.arrival_time;
   }
+  if (best.ok()) handed = flown(best, shapes);
   for (int k = 0; best.ok() && k < kRefinements; ++k) {
-    CommonLength mid = attempt(0.5 * (failed + best.arrival_time));
-    if (mid.ok()) best = std::move(mid);
-    else failed = mid.arrival_time;
+    CommonLength mid = attempt(0.5 * (failed + best.arrival_time), handed, shapes, false);
+    if (mid.ok()) {
+      best = std::move(mid);
+      handed = flown(best, shapes);
+    } else {
+      failed = mid.arrival_time;
+    }
   }
   return best;
 }

@@ -332,6 +332,12 @@ std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double 
   return std::move(found.front());
 }
 
+std::optional<Candidate> UavProblem::chain_solved_to(const ChainCandidate& chain, double target) const {
+  const auto excess = [&](const PHQuintic<double>& s) { return segment_excess(s, kRefineMargin); };
+  const auto exact = solve_chain_length(chain, target, kCommonLengthTolerance, kappa_max(), spec_.min_turn_radius, excess);
+  return exact ? certified_chain(*exact) : std::nullopt;
+}
+
 std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double target, std::size_t count) const {
   std::vector<Candidate> found;
   // Each primitive's solutions are kept until `count` are found.
@@ -341,10 +347,7 @@ std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double t
   };
   const double rho = spec_.min_turn_radius;
   const auto excess = [&](const PHQuintic<double>& s) { return segment_excess(s, kRefineMargin); };
-  const auto solved = [&](const ChainCandidate& chain) -> std::optional<Candidate> {
-    const auto exact = solve_chain_length(chain, target, kCommonLengthTolerance, kappa_max(), rho, excess);
-    return exact ? certified_chain(*exact) : std::nullopt;
-  };
+  const auto solved = [&](const ChainCandidate& chain) { return chain_solved_to(chain, target); };
   if (c.chain && keep(solved(*c.chain))) return found;
   // A detour: a via pose on the path (at half, then a third and two thirds of its length, then
   // the middle of the chord), heading along it, pushed out along the normal (either side), its

@@ -78,6 +78,9 @@ class UavProblem {
   // each wider word, each route class gives at most one): alternatives of one length whose
   // shapes differ, for deconfliction.
   std::vector<Candidate> chains_of_length(const Candidate& c, double target, std::size_t count) const;
+  // `chain` solved to length `target` alone (the first primitive above): nullopt when it cannot
+  // be. Far cheaper than building a chain, e.g. for a shape found at a nearby length.
+  std::optional<Candidate> chain_solved_to(const ChainCandidate& chain, double target) const;
 
   // The report entry: certificates with their 1e-9 enclosures, end error, the Dubins length;
   // the paper's offset test too when asked. status/reason are the caller's.

@@ -372,6 +372,38 @@ TEST(Planner, LoneUavsAreStretchedToTheLengthAPacerSets) {
   }
 }
 
+TEST(UavProblem, ABuiltChainIsSolvedToNearbyLengthsKeepingItsShape) {
+  // The common-length search hands the chains one length built on to the next length it tries
+  // (common_length.cpp): each must come out certified feasible at exactly the new length, with
+  // its knots (so its shape) kept; a length below the chord no path has.
+  UavSpec spec = route_uav("A", {0, 0, 0}, {20, 4, 0.3});
+  spec.min_turn_radius = 1;
+  const std::vector<Zone> no_zones;
+  const ZoneIndex zones(no_zones);
+  const UavProblem problem(spec, zones, "uavs[0]");
+  const auto straight = problem.build(problem.scale(), problem.scale());
+  ASSERT_TRUE(straight);
+  const double built_at = 1.4 * std::hypot(20, 4);
+  const std::vector<Candidate> built = problem.chains_of_length(*straight, built_at, 2);
+  ASSERT_FALSE(built.empty());
+  for (const Candidate& c : built)
+    for (double target : {1.03 * built_at, 0.97 * built_at}) {
+      const std::optional<Candidate> solved = problem.chain_solved_to(*c.chain, target);
+      ASSERT_TRUE(solved) << target;
+      const auto segments = solved->segments();
+      EXPECT_EQ(segments.size(), c.segments().size());
+      EXPECT_LE(std::abs(Rational(chain_length(segments) / Rational(target) - Rational(1)).get_d()), kCommonLengthTolerance);
+      EXPECT_TRUE(certify_chain_curvature(segments, 1.0).path.certified);
+      for (const JointCheck& j : check_joints(segments, 1.0)) EXPECT_TRUE(j.ok()) << "joint " << j.joint;
+      const Complex<double> start = segments.front().point(0.0), end = segments.back().point(1.0);
+      EXPECT_NEAR(start.re, 0, 1e-9);
+      EXPECT_NEAR(start.im, 0, 1e-9);
+      EXPECT_NEAR(end.re, 20, 1e-9);
+      EXPECT_NEAR(end.im, 4, 1e-9);
+    }
+  EXPECT_FALSE(problem.chain_solved_to(*built.front().chain, 0.9 * std::hypot(20, 4)));
+}
+
 TEST(Planner, FormationMakingAHalfTurnIsDeconflictedAtOneLength) {
   // bench_swarms' first formation manoeuvre: five UAVs abreast, 3 apart, turning half left (rho
   // 1, separation 2); the outer UAV sets the length and the inner ones fly up to twice their
