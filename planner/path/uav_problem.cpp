@@ -340,6 +340,17 @@ std::optional<Candidate> UavProblem::chain_of_length(const Candidate& c, double 
   return std::move(found.front());
 }
 
+std::optional<Candidate> UavProblem::chain_solved_to(const ChainCandidate& chain, double target) const {
+  const double rho = spec_.min_turn_radius;
+  const auto excess = [&](const PHQuintic<double>& s) { return segment_excess(s, kRefineMargin); };
+  // A chain certified with its estimated excess a little above 0 (within the estimates' margin)
+  // is refined to zero excess on the way to the target first.
+  std::optional<ChainCandidate> refined;
+  if (total_chain_excess(chain, excess) > 0) refined = refine_chain(chain, kappa_max(), rho, excess, target);
+  const auto exact = solve_chain_length(refined ? *refined : chain, target, kCommonLengthTolerance, kappa_max(), rho, excess);
+  return exact ? certified_chain(*exact) : std::nullopt;
+}
+
 std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double target, std::size_t count) const {
   std::vector<Candidate> found;
   // Each primitive's solutions are kept until `count` are found.
@@ -349,16 +360,15 @@ std::vector<Candidate> UavProblem::chains_of_length(const Candidate& c, double t
   };
   const double rho = spec_.min_turn_radius;
   const auto excess = [&](const PHQuintic<double>& s) { return segment_excess(s, kRefineMargin); };
+  // Chains built here: their refinement is done (one still above zero excess has failed).
   const auto solved = [&](const ChainCandidate& chain) -> std::optional<Candidate> {
     const auto exact = solve_chain_length(chain, target, kCommonLengthTolerance, kappa_max(), rho, excess);
     return exact ? certified_chain(*exact) : std::nullopt;
   };
   if (c.chain) {
-    // The certified chain is its own length's; one certified with its estimated excess a little
-    // above 0 (the estimates' margin) is refined to zero excess on the way to the target.
+    // The certified chain is its own length's.
     if (std::abs(c.length - target) <= kCommonLengthTolerance * target && keep(c)) return found;
-    const bool clear = total_chain_excess(*c.chain, excess) == 0;
-    if (keep(solved(clear ? *c.chain : refine_chain(*c.chain, kappa_max(), rho, excess, target)))) return found;
+    if (keep(chain_solved_to(*c.chain, target))) return found;
   }
   // A detour: a via pose on the path (at half, then a third and two thirds of its length, then
   // the middle of the chord), heading along it, pushed out along the normal (either side), its
