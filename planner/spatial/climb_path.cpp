@@ -3,6 +3,7 @@
 #include "dubins.h"
 #include "measures.h"
 #include "plan.h"
+#include "route_search.h"
 #include "spatial_chain.h"
 #include "zone_index.h"
 
@@ -32,8 +33,28 @@ constexpr double kViaAims[] = {1, 0.995, 0.99, 0.98};
 // A leg whose Dubins skeletons all cross a zone in its way starts from detours pushed out by
 // these fractions of its chord instead.
 constexpr double kDetourReaches[] = {0.25, 0.5};
+// Route poses as the planar chains take them (uav_problem.cpp): a wrap round one zone, corners
+// closer than kWrapSpacing turn radii turning at most kWrapTurn in all, is one pose.
+constexpr double kWrapSpacing = 2, kWrapTurn = std::numbers::pi / 3;
+// A lead into a climb off the end heading: its chord in turn radii along the chord, and the
+// climb's headings off the chord (radians): along it, then either side (a longer way round).
+constexpr double kLeadReach = 3;
+constexpr double kLeadTurns[] = {0, 0.35, -0.35};
+constexpr std::size_t kLeadVariants = std::size(kLeadTurns) * 2;  // each turn forwards and backwards
+constexpr std::size_t kLeadAnchors = 1;
 
 double rounded_length(std::span<const SpatialPHQuintic<double>> path) { return round_to_nearest(spatial_chain_length(path)); }
+
+// The Dubins words that exist between two poses at radius r, shortest skeleton first.
+std::vector<DubinsWord> words_by_length(const Pose& from, const Pose& to, double r) {
+  std::vector<std::pair<double, DubinsWord>> found;
+  for (DubinsWord word : kDubinsWords)
+    if (const auto path = dubins_path(from, to, r, word)) found.emplace_back(path->length(), word);
+  std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<DubinsWord> out;
+  for (const auto& f : found) out.push_back(f.second);
+  return out;
+}
 
 bool joints_hold(const SpatialPath& path, double kappa_max) {
   const auto joints = check_spatial_joints(path, kappa_max);
@@ -93,8 +114,11 @@ struct ClimbAndLevel::Variant {
   bool backwards = false;
   UavSpec spec;  // as planned (reversed when backwards)
   Vec3<double> exact_start;  // the real UAV's start (a reversed path ends there only to rounding)
+  // A level lead at the start's altitude into the climb, straight at its end (empty: the climb
+  // starts at the start).
+  SpatialPath lead;
   SpatialPath climb;
-  double climb_length = 0;
+  double climb_length = 0;  // of the lead and the climb
   std::vector<Zone> zones;
   std::unique_ptr<ZoneIndex> index;
   std::unique_ptr<UavProblem> level;  // from the climb's end to the goal, at the goal's altitude
@@ -102,13 +126,14 @@ struct ClimbAndLevel::Variant {
 
   double kappa_max() const { return 1 / spec.min_turn_radius; }
 
-  // uav_problem.cpp's refinement objective with its clearance estimate.
-  double excess(const PHQuintic<double>& segment) const {
+  // uav_problem.cpp's refinement objective with its clearance estimate, on the leg `leg`.
+  double excess(const UavProblem& leg, const PHQuintic<double>& segment) const {
     const double rho = spec.min_turn_radius;
     const double bending = std::max(0.0, max_abs_curvature_estimate(segment) * rho - (1 - kRefineMargin));
     const double wanted = spec.safety_margin + kRefineMargin * rho;
-    return bending + std::max(0.0, wanted - level->clearance_estimate(segment)) / rho;
+    return bending + std::max(0.0, wanted - leg.clearance_estimate(segment)) / rho;
   }
+  double excess(const PHQuintic<double>& segment) const { return excess(*level, segment); }
 
   // The level leg's via pose pushed out by h to `side` (+1: left) from the middle of its chord.
   Pose via(double side, double h) const {
@@ -134,141 +159,219 @@ struct ClimbAndLevel::Variant {
     for (int k = 0; k < kViaBisections; ++k) ((skeleton_length(side, (lo + hi) / 2) < aim) ? lo : hi) = (lo + hi) / 2;
     return hi;
   }
-  // The detour's chain (start curvature pinned at 0), refined towards `target` or, without one,
-  // to the shortest at zero excess.
-  std::optional<ChainCandidate> detour_chain(double side, double h, std::optional<double> target) const {
+  // The detour's knots: start, the via pose pushed out by h to `side`, goal; its chain refined
+  // towards `target`.
+  std::optional<std::vector<Knot>> detour_knots(double side, double h) const {
     const Pose poses[] = {level->spec().start, via(side, h), level->spec().goal};
-    auto knots = route_knots(poses, kSkeletonInflation * spec.min_turn_radius);
+    return route_knots(poses, kSkeletonInflation * spec.min_turn_radius);
+  }
+  std::optional<ChainCandidate> detour_chain(double side, double h, double target) const {
+    auto knots = detour_knots(side, h);
     if (!knots) return std::nullopt;
-    knots->front().kappa = 0;
-    auto chain = fit_chain(std::move(*knots), kappa_max());
+    return refined(*level, std::move(*knots), target);
+  }
+
+  // The chain of leg `leg` through `knots` with the start curvature pinned at 0 (G2 with a
+  // climb's level, straight end), refined towards `target` or, without one, to the shortest at
+  // zero excess.
+  std::optional<ChainCandidate> refined(const UavProblem& leg, std::vector<Knot> knots, std::optional<double> target) const {
+    knots.front().kappa = 0;
+    auto chain = fit_chain(std::move(knots), kappa_max());
     if (!chain) return std::nullopt;
-    const SegmentExcess e = [this](const PHQuintic<double>& seg) { return excess(seg); };
+    const SegmentExcess e = [this, &leg](const PHQuintic<double>& seg) { return excess(leg, seg); };
     return refine_chain(*chain, kappa_max(), spec.min_turn_radius, e, target, {.fits = kRefineFits, .pin_start_curvature = true});
+  }
+  bool within_bounds(const UavProblem& leg, const ChainCandidate& chain) const {
+    double total = 0;
+    for (const auto& seg : chain.segments) total += excess(leg, seg);
+    return total == 0;
+  }
+
+  // A level chain through `knots` as an anchor: refined to the shortest at zero excess, and the
+  // whole path (lead, climb and chain) accepted with its joints; else nullopt.
+  std::optional<ChainCandidate> anchor(std::vector<Knot> knots, const ClimbAndLevel::Accepts& accepts) const {
+    auto chain = refined(*level, std::move(knots), std::nullopt);
+    if (!chain || !within_bounds(*level, *chain)) return std::nullopt;
+    const SpatialPath path = assemble(*chain);
+    if (!joints_hold(path, kappa_max()) || !accepts(path)) return std::nullopt;
+    return chain;
   }
 
   SpatialPath assemble(const ChainCandidate& level_chain) const {
-    SpatialPath path = climb;
+    SpatialPath path = lead;
+    path.insert(path.end(), climb.begin(), climb.end());
     for (const auto& s : level_chain.segments) path.push_back(SpatialPHQuintic<double>::from_planar(s, spec.goal_z));
-    if (!backwards) return path;
-    path = reversed(path);
+    if (backwards) path = reversed(path);
+    // A reversed path starts at the real start only to rounding: pinned there exactly.
     path.front() = SpatialPHQuintic<double>(exact_start, path.front().preimage()[0], path.front().preimage()[1],
                                             path.front().preimage()[2]);
     return path;
   }
 };
 
-ClimbAndLevel::ClimbAndLevel(const UavSpec& spec, const ZonesAt& zones_at, Accepts accepts) : accepts_(std::move(accepts)) {
-  for (bool backwards : {false, true}) {
-    auto v = std::make_unique<Variant>();
-    v->backwards = backwards;
-    v->spec = spec;
-    v->exact_start = {spec.start.x, spec.start.y, spec.start_z};
-    if (backwards) {
-      v->spec.start = {spec.goal.x, spec.goal.y, spec.goal.heading + std::numbers::pi};
-      v->spec.goal = {spec.start.x, spec.start.y, spec.start.heading + std::numbers::pi};
-      v->spec.start_z = spec.goal_z, v->spec.goal_z = spec.start_z;
-      std::swap(v->spec.max_climb_deg, v->spec.max_descent_deg);
-    }
-    const UavSpec& s = v->spec;
-    const double rise = s.goal_z - s.start_z;
-    const double limit = (rise > 0 ? s.max_climb_deg : s.max_descent_deg) * kDegree;
-    for (double f : kClimbSlopes) {
-      auto climb = vertical_climb({s.start.x, s.start.y, s.start_z}, s.start.heading, rise, std::tan(f * limit), v->kappa_max());
-      if (!climb || !joints_hold(*climb, v->kappa_max()) || !accepts_(backwards ? reversed(*climb) : *climb)) continue;
-      v->climb = std::move(*climb);
-      break;
-    }
-    if (v->climb.empty()) continue;
-    v->climb_length = rounded_length(v->climb);
-    const Vec3<double> top = v->climb.back().end();
-    UavSpec level = s;
-    level.start = {top.x, top.y, s.start.heading};
-    v->zones = zones_at(s.goal_z);
-    v->index = std::make_unique<ZoneIndex>(v->zones);
-    try {
-      v->level = std::make_unique<UavProblem>(level, *v->index, "level leg");
-    } catch (const std::exception&) {
-      continue;  // the climb ends in a zone's way at that altitude
-    }
-    const SegmentExcess excess = [&v = *v](const PHQuintic<double>& seg) { return v.excess(seg); };
-    const double rho = s.min_turn_radius;
-    for (DubinsWord word : kDubinsWords) {
-      auto knots = skeleton_knots(level.start, level.goal, kSkeletonInflation * rho, word);
-      if (!knots) continue;
-      knots->front().kappa = 0;  // G2 with the climb's level, straight end
-      auto chain = fit_chain(std::move(*knots), v->kappa_max());
-      if (!chain) continue;
-      *chain = refine_chain(*chain, v->kappa_max(), rho, excess, std::nullopt,
-                            {.fits = kRefineFits, .pin_start_curvature = true});
-      double total = 0;
-      for (const auto& seg : chain->segments) total += excess(seg);
-      if (total > 0) continue;
-      const SpatialPath path = v->assemble(*chain);
-      if (!joints_hold(path, v->kappa_max()) || !accepts_(path)) continue;
-      v->anchors.push_back(std::move(*chain));
-    }
-    // No skeleton of the six words clears the zones in the way: detours around them, either side.
-    for (double side : {1.0, -1.0})
-      for (double reach : kDetourReaches) {
-        if (!v->anchors.empty()) break;
-        auto chain = v->detour_chain(side, reach * v->chord(), std::nullopt);
-        if (!chain) continue;
-        double total = 0;
-        for (const auto& seg : chain->segments) total += excess(seg);
-        if (total > 0) continue;
-        const SpatialPath path = v->assemble(*chain);
-        if (joints_hold(path, v->kappa_max()) && accepts_(path)) v->anchors.push_back(std::move(*chain));
-      }
-    std::stable_sort(v->anchors.begin(), v->anchors.end(),
-                     [](const ChainCandidate& a, const ChainCandidate& b) { return a.length < b.length; });
-    if (v->anchors.size() > kAnchors) v->anchors.resize(kAnchors);
-    variants_.push_back(std::move(v));  // with no anchor, it still stretches by detours
+// The variant flown forwards (climb near the start) or backwards (near the goal); with
+// `lead_turn`, a level lead of kLeadReach turn radii along the chord first, into a climb
+// heading `lead_turn` off the chord (else the climb starts at the start, along its heading).
+// At most `anchors` level chains are kept. nullptr when no climb or no lead is accepted.
+std::unique_ptr<ClimbAndLevel::Variant> ClimbAndLevel::build(bool backwards, std::optional<double> lead_turn,
+                                                            std::size_t anchors) const {
+  auto v = std::make_unique<Variant>();
+  v->backwards = backwards;
+  v->spec = spec_;
+  v->exact_start = {spec_.start.x, spec_.start.y, spec_.start_z};
+  if (backwards) {
+    v->spec.start = {spec_.goal.x, spec_.goal.y, spec_.goal.heading + std::numbers::pi};
+    v->spec.goal = {spec_.start.x, spec_.start.y, spec_.start.heading + std::numbers::pi};
+    v->spec.start_z = spec_.goal_z, v->spec.goal_z = spec_.start_z;
+    std::swap(v->spec.max_climb_deg, v->spec.max_descent_deg);
   }
+  const UavSpec& s = v->spec;
+  const double rho = s.min_turn_radius;
+  Pose climb_start = s.start;
+  if (lead_turn) {
+    // The lead is planned backwards from the climb's start, its start curvature pinned at 0:
+    // the first Dubins skeleton, shortest first, refined to zero excess; then flown forwards.
+    const double chord_heading = std::atan2(s.goal.y - s.start.y, s.goal.x - s.start.x);
+    climb_start = {s.start.x + kLeadReach * rho * std::cos(chord_heading), s.start.y + kLeadReach * rho * std::sin(chord_heading),
+                   chord_heading + *lead_turn};
+    UavSpec back = s;
+    back.start = {climb_start.x, climb_start.y, climb_start.heading + std::numbers::pi};
+    back.goal = {s.start.x, s.start.y, s.start.heading + std::numbers::pi};
+    back.goal_z = s.start_z;
+    const std::vector<Zone> zones = zones_at_(s.start_z);
+    const ZoneIndex index(zones);
+    std::unique_ptr<UavProblem> leg;
+    try {
+      leg = std::make_unique<UavProblem>(back, index, "lead leg");
+    } catch (const std::exception&) {
+      return nullptr;  // the climb would start in a zone's way
+    }
+    std::optional<ChainCandidate> best;
+    for (DubinsWord word : words_by_length(back.start, back.goal, kSkeletonInflation * rho)) {
+      if (auto knots = skeleton_knots(back.start, back.goal, kSkeletonInflation * rho, word))
+        if (auto chain = v->refined(*leg, std::move(*knots), std::nullopt); chain && v->within_bounds(*leg, *chain))
+          best = std::move(chain);
+      if (best) break;
+    }
+    if (!best) return nullptr;
+    SpatialPath lifted;
+    for (const auto& seg : best->segments) lifted.push_back(SpatialPHQuintic<double>::from_planar(seg, s.start_z));
+    v->lead = reversed(lifted);
+  }
+  const double rise = s.goal_z - s.start_z;
+  const double limit = (rise > 0 ? s.max_climb_deg : s.max_descent_deg) * kDegree;
+  for (double f : kClimbSlopes) {
+    auto climb = vertical_climb({climb_start.x, climb_start.y, s.start_z}, climb_start.heading, rise, std::tan(f * limit),
+                                v->kappa_max());
+    if (!climb || !joints_hold(*climb, v->kappa_max()) || !accepts_(backwards ? reversed(*climb) : *climb)) continue;
+    v->climb = std::move(*climb);
+    break;
+  }
+  if (v->climb.empty()) return nullptr;
+  SpatialPath fixed = v->lead;
+  fixed.insert(fixed.end(), v->climb.begin(), v->climb.end());
+  v->climb_length = rounded_length(fixed);
+  const Vec3<double> top = v->climb.back().end();
+  UavSpec level = s;
+  level.start = {top.x, top.y, climb_start.heading};
+  v->zones = zones_at_(s.goal_z);
+  v->index = std::make_unique<ZoneIndex>(v->zones);
+  try {
+    v->level = std::make_unique<UavProblem>(level, *v->index, "level leg");
+  } catch (const std::exception&) {
+    return nullptr;  // the climb ends in a zone's way at that altitude
+  }
+  // The Dubins skeletons, shortest first, until `anchors` chains are accepted.
+  for (DubinsWord word : words_by_length(level.start, level.goal, kSkeletonInflation * rho)) {
+    if (v->anchors.size() >= anchors) break;
+    if (auto knots = skeleton_knots(level.start, level.goal, kSkeletonInflation * rho, word))
+      if (auto chain = v->anchor(std::move(*knots), accepts_)) v->anchors.push_back(std::move(*chain));
+  }
+  // No skeleton of the six words clears the zones in the way: the planar planner's routes
+  // around them (one class each, their wraps round a zone merged), then detours either side.
+  if (v->anchors.empty())
+    for (const Route& r : v->level->routes_around_zones().routes) {
+      std::vector<Pose> poses{level.start};
+      for (const Pose& p : via_poses(r, {level.start.x, level.start.y}, {level.goal.x, level.goal.y}, kWrapSpacing * rho, kWrapTurn))
+        poses.push_back(p);
+      poses.push_back(level.goal);
+      if (auto knots = route_knots(poses, kSkeletonInflation * rho))
+        if (auto chain = v->anchor(std::move(*knots), accepts_)) v->anchors.push_back(std::move(*chain));
+    }
+  for (double side : {1.0, -1.0})
+    for (double reach : kDetourReaches) {
+      if (!v->anchors.empty()) break;
+      if (auto knots = v->detour_knots(side, reach * v->chord()))
+        if (auto chain = v->anchor(std::move(*knots), accepts_)) v->anchors.push_back(std::move(*chain));
+    }
+  std::stable_sort(v->anchors.begin(), v->anchors.end(),
+                   [](const ChainCandidate& a, const ChainCandidate& b) { return a.length < b.length; });
+  if (v->anchors.size() > anchors) v->anchors.resize(anchors);
+  return v;  // with no anchor, it still stretches by detours
+}
+
+ClimbAndLevel::ClimbAndLevel(const UavSpec& spec, ZonesAt zones_at, Accepts accepts)
+    : spec_(spec), zones_at_(std::move(zones_at)), accepts_(std::move(accepts)) {
+  for (bool backwards : {false, true})
+    if (auto v = build(backwards, std::nullopt, kAnchors)) variants_.push_back(std::move(v));
+}
+
+const ClimbAndLevel::Variant* ClimbAndLevel::lead_variant(std::size_t k) const {
+  while (lead_variants_.size() <= k && lead_variants_.size() < kLeadVariants) {
+    const std::size_t next = lead_variants_.size();
+    lead_variants_.push_back(build(next % 2 == 1, kLeadTurns[next / 2], kLeadAnchors));
+  }
+  return k < lead_variants_.size() ? lead_variants_[k].get() : nullptr;
 }
 
 ClimbAndLevel::~ClimbAndLevel() = default;
 
-std::optional<double> ClimbAndLevel::least_length() const {
+std::optional<double> ClimbAndLevel::least_length(double good_enough) const {
   std::optional<double> least;
-  for (const auto& v : variants_) {
-    if (v->anchors.empty()) continue;
-    const SpatialPath path = v->assemble(v->anchors.front());
-    const double l = rounded_length(path);
+  const auto take = [&](const Variant* v) {
+    if (!v || v->anchors.empty()) return;
+    const double l = rounded_length(v->assemble(v->anchors.front()));
     if (!least || l < *least) least = l;
-  }
+  };
+  for (const auto& v : variants_) take(v.get());
+  // The lead variants (each costs a few refinements) until one is good enough.
+  for (std::size_t k = 0; k < kLeadVariants && !(least && *least <= good_enough); ++k) take(lead_variant(k));
   return least;
 }
 
-std::vector<SpatialPath> ClimbAndLevel::paths_of_length(double length, int count) const {
+std::vector<SpatialPath> ClimbAndLevel::paths_of_length(double length, int count, bool with_leads) const {
   std::vector<SpatialPath> out;
-  for (const auto& v : variants_) {
-    const SegmentExcess excess = [&v = *v](const PHQuintic<double>& seg) { return v.excess(seg); };
-    const double target = length - v->climb_length, rho = v->spec.min_turn_radius;
+  const auto serve = [&](const Variant& v) {
+    const SegmentExcess excess = [&v](const PHQuintic<double>& seg) { return v.excess(seg); };
+    const double target = length - v.climb_length, rho = v.spec.min_turn_radius;
     const auto take = [&](const ChainCandidate& from) {
-      const auto chain = solve_chain_length(from, target, kCommonLengthTolerance / 4, v->kappa_max(), rho, excess, true);
+      const auto chain = solve_chain_length(from, target, kCommonLengthTolerance / 4, v.kappa_max(), rho, excess, true);
       if (!chain) return;
-      SpatialPath path = v->assemble(*chain);
-      if (std::abs(rounded_length(path) - length) <= kCommonLengthTolerance * length && joints_hold(path, v->kappa_max()) &&
+      SpatialPath path = v.assemble(*chain);
+      if (std::abs(rounded_length(path) - length) <= kCommonLengthTolerance * length && joints_hold(path, v.kappa_max()) &&
           accepts_(path))
         out.push_back(std::move(path));
     };
-    for (const ChainCandidate& anchor : v->anchors) {
-      if (static_cast<int>(out.size()) >= count) return out;
+    for (const ChainCandidate& anchor : v.anchors) {
+      if (static_cast<int>(out.size()) >= count) return;
       if (target >= anchor.length * (1 - kCommonLengthTolerance)) take(anchor);
     }
     // Further: a detour through a via pose pushed out sideways from the middle of the level leg
     // (uav_problem.cpp's primitive), its offset bisected until the skeleton has the length.
     for (double side : {1.0, -1.0})
       for (double aim : kViaAims) {
-        if (static_cast<int>(out.size()) >= count) return out;
+        if (static_cast<int>(out.size()) >= count) return;
         const std::size_t before = out.size();
-        const auto h = v->detour_offset(side, aim * target);
+        const auto h = v.detour_offset(side, aim * target);
         if (!h) continue;
-        if (auto chain = v->detour_chain(side, *h, target)) take(*chain);
+        if (auto chain = v.detour_chain(side, *h, target)) take(*chain);
         if (out.size() > before) break;  // one path per side
       }
-  }
+  };
+  for (const auto& v : variants_) serve(*v);
+  if (with_leads && out.empty())
+    for (std::size_t k = 0; k < kLeadVariants && static_cast<int>(out.size()) < count; ++k)
+      if (const Variant* v = lead_variant(k)) serve(*v);
   return out;
 }
 

@@ -35,24 +35,36 @@ std::optional<SpatialPath> vertical_climb(const Vec3<double>& from, double headi
 // The same path flown backwards: r(1 - t), preimage A_{2-k} j (A j i (A j)* = -A i A*).
 SpatialPath reversed(std::span<const SpatialPHQuintic<double>> path);
 
-// The climb-then-level and level-then-descend paths of one UAV (level ends, start_z != goal_z).
+// The climb-then-level and level-then-descend paths of one UAV (level ends, start_z != goal_z),
+// and the same after a level lead that turns the climb off the end's heading.
 // `zones_at(z)` are the planar zones in its way at altitude z; `accepts` is the caller's
 // certified decision on a whole path (segments and joints).
 class ClimbAndLevel {
  public:
   using ZonesAt = std::function<std::vector<Zone>(double z)>;
   using Accepts = std::function<bool(const SpatialPath&)>;
-  ClimbAndLevel(const UavSpec& spec, const ZonesAt& zones_at, Accepts accepts);
+  ClimbAndLevel(const UavSpec& spec, ZonesAt zones_at, Accepts accepts);
   ~ClimbAndLevel();
 
-  std::optional<double> least_length() const;
-  // Up to `count` accepted paths of 3D length `length` (kCommonLengthTolerance).
-  std::vector<SpatialPath> paths_of_length(double length, int count) const;
+  // The shortest accepted path's length: of the climbs from an end, and, while none is at most
+  // `good_enough`, of the climbs after a level lead.
+  std::optional<double> least_length(double good_enough) const;
+  // Up to `count` accepted paths of 3D length `length` (kCommonLengthTolerance): from the climbs
+  // from an end, and, with_leads when they give none, from climbs after a level lead that turns
+  // first (built on first use: each costs a few chain refinements).
+  std::vector<SpatialPath> paths_of_length(double length, int count, bool with_leads) const;
 
  private:
   struct Variant;
-  std::vector<std::unique_ptr<Variant>> variants_;
+  std::unique_ptr<Variant> build(bool backwards, std::optional<double> lead_turn, std::size_t anchors) const;
+  // The k-th lead variant (k < kLeadVariants), built on first use; null where it has none.
+  const Variant* lead_variant(std::size_t k) const;
+
+  UavSpec spec_;
+  ZonesAt zones_at_;
   Accepts accepts_;
+  std::vector<std::unique_ptr<Variant>> variants_;
+  mutable std::vector<std::unique_ptr<Variant>> lead_variants_;  // built so far, null where none
 };
 
 }  // namespace phplan

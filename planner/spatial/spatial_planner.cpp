@@ -29,6 +29,8 @@ constexpr double kDegree = std::numbers::pi / 180;
 constexpr int kAlternatives = 8;
 // Of which climb-and-level paths (each a chain refined to the length: the costly kind).
 constexpr int kClimbAlternatives = 3;
+// A shortest path within this factor of the 3D bound needs no costlier kinds tried.
+constexpr double kNearBound = 1.05;
 constexpr int kLengthenings = 6;
 constexpr double kLengthening = 1.03;
 constexpr int kRefinements = 4;
@@ -193,18 +195,25 @@ class SpatialUav {
       anchors_ = length_anchors(*level_problem_, chains);
       if (anchors_) least_ = anchors_->shortest.length;
     }
-    if (!least_) least_ = least_hermite_length();
+    if (!least_) least_ = hermite_least_ = least_hermite_length();
     if (climbs_between_levels(spec)) {
       climb_ = std::make_unique<ClimbAndLevel>(
-          spec, [&](double z) { return zones_in_the_way(scenario, prisms, z, spec.safety_margin); },
+          spec, [&scenario, &prisms, margin = spec.safety_margin](double z) { return zones_in_the_way(scenario, prisms, z, margin); },
           [&spec = spec_, &prisms](const SpatialPath& p) { return decide_path(p, spec, prisms); });
-      if (const auto l = climb_->least_length(); l && (!least_ || *l < *least_)) least_ = l;
+      // Leads are worth their cost only where no path comes near the bound.
+      climb_least_ = climb_->least_length(std::min(least_.value_or(INFINITY), kNearBound * bound_.length));
+      if (climb_least_ && (!least_ || *climb_least_ < *least_)) least_ = climb_least_;
     }
   }
 
   const UavSpec& spec() const { return spec_; }
   const SpatialLengthBound& bound() const { return bound_; }
   const std::optional<double>& least_length() const { return least_; }
+  // What each kind of path reaches at least (progress): the single quintic, the climb and level chain.
+  std::string least_lengths() const {
+    const auto show = [](const std::optional<double>& l) { return l ? std::to_string(*l) : std::string("none"); };
+    return "single quintic " + show(hermite_least_) + ", climb and level " + (climb_ ? show(climb_least_) : "-");
+  }
   const Tally& tally() const { return tally_; }
   const std::optional<SpatialPHQuintic<double>>& least_violating() const { return least_violating_; }
   std::pair<double, double> hermite_lengths_tried() const { return hermite_tried_; }
@@ -220,7 +229,7 @@ class SpatialUav {
     if (out.empty())
       for (auto& c : hermite_paths(spec_, prisms_, length, count, tally_)) out.push_back({std::move(c)});
     if (climb_ && static_cast<int>(out.size()) < count)
-      for (auto& p : climb_->paths_of_length(length, std::min(kClimbAlternatives, count - static_cast<int>(out.size()))))
+      for (auto& p : climb_->paths_of_length(length, std::min(kClimbAlternatives, count - static_cast<int>(out.size())), out.empty()))
         out.push_back(std::move(p));
     return out;
   }
@@ -290,7 +299,7 @@ class SpatialUav {
   std::unique_ptr<UavProblem> level_problem_;
   std::optional<LengthAnchors> anchors_;
   std::unique_ptr<ClimbAndLevel> climb_;
-  std::optional<double> least_;
+  std::optional<double> least_, hermite_least_, climb_least_;
   mutable Tally tally_;
   mutable std::optional<SpatialPHQuintic<double>> least_violating_;
   mutable std::pair<double, double> hermite_tried_{0, 0};
@@ -350,16 +359,28 @@ struct Attempt {
   }
 };
 
+// Every UAV's paths of one length. With `failures` (the lengths each UAV has been short of so
+// far) the UAVs go hardest first and the attempt stops at the first one short of a path: the
+// others' paths would be wasted work. Without, every UAV is tried (the reported attempt).
 Attempt attempt(const std::vector<std::unique_ptr<SpatialUav>>& uavs, double length, double separation,
-                const PlanOptions& options) {
+                const PlanOptions& options, std::vector<int>* failures = nullptr) {
   Attempt a;
   a.length = length;
+  a.alternatives.resize(uavs.size());
+  std::vector<std::size_t> order(uavs.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  if (failures)
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return (*failures)[i] > (*failures)[j]; });
   std::string ids;
-  for (std::size_t i = 0; i < uavs.size(); ++i) {
-    a.alternatives.push_back(uavs[i]->paths_of_length(length, separation > 0 ? kAlternatives : 1, options.chains));
-    if (a.alternatives.back().empty()) {
+  for (std::size_t i : order) {
+    a.alternatives[i] = uavs[i]->paths_of_length(length, separation > 0 ? kAlternatives : 1, options.chains);
+    if (a.alternatives[i].empty()) {
       a.short_of.push_back(i);
       ids += (ids.empty() ? "" : ", ") + uavs[i]->spec().id;
+      if (failures) {
+        ++(*failures)[i];
+        break;
+      }
     }
   }
   if (!a.short_of.empty()) {
@@ -375,27 +396,29 @@ Attempt attempt(const std::vector<std::unique_ptr<SpatialUav>>& uavs, double len
 }
 
 // From the least common length up: it, then 3 % longer up to six times, then bisection between
-// the last failure and the first success (the planar search, common_length.h).
+// the last failure and the first success (the planar search, common_length.h). A failure is
+// tried again with every UAV, for the report.
 Attempt find_common_length(const std::vector<std::unique_ptr<SpatialUav>>& uavs, double least, double separation,
                            const PlanOptions& options) {
-  Attempt last = attempt(uavs, least, separation, options);
+  std::vector<int> failures(uavs.size(), 0);
+  Attempt last = attempt(uavs, least, separation, options, &failures);
   if (last.ok(separation)) return last;
   double failed = least;
   for (int k = 1; k <= kLengthenings; ++k) {
-    Attempt a = attempt(uavs, least * std::pow(kLengthening, k), separation, options);
+    Attempt a = attempt(uavs, least * std::pow(kLengthening, k), separation, options, &failures);
     if (!a.ok(separation)) {
       failed = a.length;
       last = std::move(a);
       continue;
     }
     for (int r = 0; r < kRefinements; ++r) {
-      Attempt mid = attempt(uavs, (failed + a.length) / 2, separation, options);
+      Attempt mid = attempt(uavs, (failed + a.length) / 2, separation, options, &failures);
       if (mid.ok(separation)) a = std::move(mid);
       else failed = mid.length;
     }
     return a;
   }
-  return last;
+  return last.short_of.empty() ? last : attempt(uavs, last.length, separation, options);
 }
 
 std::string degrees(double v) {
@@ -586,7 +609,8 @@ PlanReport plan_spatial(const Scenario& scenario, const PlanOptions& options) {
     const SpatialUav& u = *uavs.back();
     progress(options, "spatial: " + u.spec().id + ": 3D length bound " + std::to_string(u.bound().length) +
                           (u.least_length() ? ", shortest certified path " + std::to_string(*u.least_length())
-                                            : std::string(", no certified path")));
+                                            : std::string(", no certified path")) +
+                          " (" + u.least_lengths() + ")");
   }
   const auto fail_all = [&](const std::vector<std::size_t>& short_of, const std::string& reason) {
     report.status = "infeasible";

@@ -1,6 +1,7 @@
 // The spatial planner (docs/planner.md, "Spatial planning"): the 3D length bound, a level fleet
 // planned exactly as its planar version, routes over a low zone, climbs within their bounds, an
-// unreachable climb reported infeasible, and a fleet of equal 3D lengths certified apart.
+// unreachable climb reported infeasible, a fleet of equal 3D lengths certified apart, and a climb
+// that turns level onto the chord first.
 #include "dubins.h"
 #include "plan.h"
 #include "spatial_bound.h"
@@ -219,12 +220,21 @@ TEST(SpatialPlanner, ClimbWithinBoundsAndClimbingEnds) {
   EXPECT_LT(r.uavs[1].climb->lower, -3);  // it descends more steeply than it starts
 }
 
-// 300 up over a chord of 100 horizontally with 15 deg at most: no single quintic of the searched
-// end speeds keeps the climb bound; infeasible, the reason names the climb bound.
+// 300 up over a chord of 100 horizontally with 15 deg at most takes 1120 horizontally at least;
+// in a corridor too narrow to turn round in (44 wide, 2 (rho + d_s) = 50) and 370 long, no path
+// exists: infeasible, the reason names the climb bound.
 TEST(SpatialPlanner, UnreachableClimbIsInfeasibleWithItsReason) {
   UavSpec a = uav("A", 0, 0, 0, 0, 100, 0, 300, 0, 20, 5);
   UavSpec b = uav("B", 0, 100, 0, 0, 300, 100, 20, 0, 20, 5);  // an easy one beside it
-  const PlanReport r = plan(spatial("too-steep", {a, b}));
+  Scenario s = spatial("too-steep", {a, b});
+  const auto box = [](double x0, double y0, double x1, double y1) {
+    return PolygonZone{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
+  };
+  add_zone(s, "LEFT", box(-100, 22, 250, 42));
+  add_zone(s, "RIGHT", box(-100, -42, 250, -22));
+  add_zone(s, "END", box(250, -42, 270, 42));
+  add_zone(s, "BACK", box(-120, -42, -100, 42));
+  const PlanReport r = plan(s);
   EXPECT_EQ(r.status, "infeasible");
   ASSERT_TRUE(r.reason);
   EXPECT_NE(r.reason->find("A: no certified spatial path found"), std::string::npos) << *r.reason;
@@ -296,6 +306,39 @@ TEST(SpatialPlanner, ClimbingUavStretchedToTheCommonLength) {
   // It does climb: the flight-path angle reaches well above the average slope 50 / 400.
   EXPECT_GT(climb.climb->upper, std::atan(50.0 / 400) / kDegree);
   EXPECT_NEAR(climb.spatial_segments.back().end().z, 130, 1e-9);
+  const PlanReport reread = parse_report(nlohmann::json::parse(to_ordered_json(r).dump()));
+  const Verification v = verify_report(s, reread);
+  EXPECT_TRUE(v.ok()) << (v.failures.empty() ? "" : v.failures.front());
+}
+
+// Climbing along either end's heading runs into an unbounded zone (A on the start's, B on the
+// goal's reversed), and C blocks the single quintics' bend between them: the UAV turns level
+// onto the chord first, climbs along it and flies level into the goal (ClimbAndLevel's lead).
+TEST(SpatialPlanner, ClimbBlockedAlongBothEndHeadingsTurnsFirst) {
+  UavSpec a = uav("U", 0, 0, 80, 28, 400, 0, 130, -28, 30, 5);
+  a.max_climb_deg = a.max_descent_deg = 15;
+  Scenario s = spatial("climb-after-a-turn", {a});
+  add_zone(s, "A", DiscZone{{88, 47}, 15});
+  add_zone(s, "B", DiscZone{{312, 47}, 15});
+  add_zone(s, "C", DiscZone{{200, 22}, 10});
+  const PlanReport r = plan(s);
+  expect_solved_fleet(r, s);
+  if (HasFatalFailure()) return;
+  const UavReport& u = r.uavs.front();
+  const auto joints = check_spatial_joints(u.spatial_segments, 1 / a.min_turn_radius);
+  for (const JointCheck& j : joints) EXPECT_TRUE(j.ok()) << "joint " << j.joint;
+  // Level at 80 until it has turned onto the chord (heading 0 within 1e-9 where the climb
+  // starts), then above 80; level at 130 at the end.
+  std::size_t first_climbing = u.spatial_segments.size();
+  for (std::size_t k = 0; k < u.spatial_segments.size() && first_climbing == u.spatial_segments.size(); ++k)
+    if (std::abs(u.spatial_segments[k].end().z - 80) > 1e-9) first_climbing = k;
+  ASSERT_GT(first_climbing, 0u);
+  ASSERT_LT(first_climbing, u.spatial_segments.size());
+  const auto turn = u.spatial_segments[first_climbing].unit_tangent(0.0);
+  EXPECT_NEAR(std::atan2(turn.y, turn.x), 0, 1e-9);
+  EXPECT_NEAR(turn.z, 0, 1e-12);
+  EXPECT_NEAR(u.spatial_segments.back().end().z, 130, 1e-9);
+  EXPECT_LT(*r.common_length, 1.02 * *u.length_bound);
   const PlanReport reread = parse_report(nlohmann::json::parse(to_ordered_json(r).dump()));
   const Verification v = verify_report(s, reread);
   EXPECT_TRUE(v.ok()) << (v.failures.empty() ? "" : v.failures.front());
