@@ -289,6 +289,8 @@ std::unique_ptr<ClimbAndLevel::Variant> ClimbAndLevel::build(bool backwards, std
   }
   // No skeleton of the six words clears the zones in the way: the planar planner's routes
   // around them (one class each, their wraps round a zone merged), then detours either side.
+  // Not for a lead variant: a fallback already, it stays cheap.
+  if (lead_turn) return v;
   if (v->anchors.empty())
     for (const Route& r : v->level->routes_around_zones().routes) {
       std::vector<Pose> poses{level.start};
