@@ -167,6 +167,7 @@ int main(int argc, char** argv) {
         std::printf(" %.120s", r.reason.value_or("").c_str());
       }
       std::printf("\n");
+      std::fflush(stdout);  // a case at a time: measured in pieces under a timeout, each line counts
     }
     if (!fleet_ratios[0].empty() && !fleet_ratios[1].empty())
       for (int v = 0; v < 2; ++v) both[v].insert(both[v].end(), fleet_ratios[v].begin(), fleet_ratios[v].end());
