@@ -246,16 +246,16 @@ std::unique_ptr<ClimbAndLevel::Variant> ClimbAndLevel::build(bool backwards, std
     } catch (const std::exception&) {
       return nullptr;  // the climb would start in a zone's way
     }
-    std::optional<ChainCandidate> best;
+    std::optional<ChainCandidate> lead_chain;
     for (DubinsWord word : words_by_length(back.start, back.goal, kSkeletonInflation * rho)) {
       if (auto knots = skeleton_knots(back.start, back.goal, kSkeletonInflation * rho, word))
         if (auto chain = v->refined(*leg, std::move(*knots), std::nullopt); chain && v->within_bounds(*leg, *chain))
-          best = std::move(chain);
-      if (best) break;
+          lead_chain = std::move(chain);
+      if (lead_chain) break;
     }
-    if (!best) return nullptr;
+    if (!lead_chain) return nullptr;
     SpatialPath lifted;
-    for (const auto& seg : best->segments) lifted.push_back(SpatialPHQuintic<double>::from_planar(seg, s.start_z));
+    for (const auto& seg : lead_chain->segments) lifted.push_back(SpatialPHQuintic<double>::from_planar(seg, s.start_z));
     v->lead = reversed(lifted);
   }
   const double rise = s.goal_z - s.start_z;
