@@ -265,16 +265,18 @@ double least_focal_sum(const Zone& zone, const P& start, const P& goal, double c
   return length(c - start) + length(c - goal) - 2 * (r + clearance / std::cos(std::numbers::pi / kDiscSides));
 }
 
-// search_routes among the zones `among` (indices into `zones`; the others are taken as absent),
-// signatures over all of `zones`.
-RouteSearch search_among(const P& start, const P& goal, std::span<const Zone> all_zones, const std::vector<int>& among,
-                         double clearance, int count, const std::optional<RouteTurns>& turns) {
+// search_routes among the zones `among` (indices into `all_zones`, whose grown boxes are
+// `all_boxes`; the others are taken as absent), signatures over all of them. tangent_only: edges
+// only where tangent to their nodes' polygons (the routes' search); without it every visible
+// edge, so that no route is a proof over the whole graph.
+RouteSearch search_among(const P& start, const P& goal, std::span<const Zone> all_zones,
+                         std::span<const std::array<double, 4>> all_boxes, const std::vector<int>& among, double clearance,
+                         int count, const std::optional<RouteTurns>& turns, bool tangent_only) {
   std::vector<Zone> zones;
-  for (int z : among) zones.push_back(all_zones[z]);
+  std::vector<std::array<double, 4>> boxes;
+  for (int z : among) zones.push_back(all_zones[z]), boxes.push_back(all_boxes[z]);
   const LegCost leg{start, goal, turns};
   const double tested = clearance * (1 - kTangentSlack);
-  std::vector<std::array<double, 4>> boxes;
-  for (const Zone& z : zones) boxes.push_back(grown_box(z, clearance));
   const auto clear_of_all = [&](const P& a, const P& b) {
     for (std::size_t z = 0; z < zones.size(); ++z)
       if (box_meets(boxes[z], a, b) && !keeps_clear(a, b, zones[z], tested)) return false;
@@ -286,20 +288,19 @@ RouteSearch search_among(const P& start, const P& goal, std::span<const Zone> al
   for (std::size_t k = 0; k < inflation.size(); ++k) kept[k] = clear_of_all(inflation[k].at, inflation[k].at);
   // Each node's polygon neighbours, where both are nodes too (beside a dropped one, in a gap
   // between overlapping inflations, every edge is searched).
-  std::vector<std::pair<P, P>> neighbours{{}, {}};
-  std::vector<bool> has_neighbours{false, false};
+  std::vector<std::optional<std::pair<P, P>>> neighbours(2);
   for (std::size_t k = 0; k < inflation.size(); ++k) {
     if (!kept[k]) continue;
     const Node& node = inflation[k];
     nodes.push_back(node);
-    const bool linked = node.prev >= 0 && kept[node.prev] && kept[node.next];
-    has_neighbours.push_back(linked);
-    neighbours.push_back(linked ? std::pair{inflation[node.prev].at, inflation[node.next].at} : std::pair<P, P>{});
+    neighbours.emplace_back();
+    if (tangent_only && node.prev >= 0 && kept[node.prev] && kept[node.next])
+      neighbours.back() = std::pair{inflation[node.prev].at, inflation[node.next].at};
   }
   const std::size_t n = nodes.size();
   const auto tangent = [&](std::size_t i, std::size_t j) {
     const auto at = [&](std::size_t k, std::size_t other) {
-      return !has_neighbours[k] || tangent_at(nodes[k].at, neighbours[k].first, neighbours[k].second, nodes[other].at);
+      return !neighbours[k] || tangent_at(nodes[k].at, neighbours[k]->first, neighbours[k]->second, nodes[other].at);
     };
     return at(i, j) && at(j, i);
   };
@@ -407,7 +408,8 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
   // (every zone when fewer routes are found), until neither adds one: then every route of length
   // up to the count-th lies among the zones searched and keeps the clearance from the others, so
   // the routes are those the search among all zones finds (their classes are signed over all
-  // zones). Without a route every zone joins, so a blockage is named by the search among all.
+  // zones). Without a route every zone joins, and the search among all, over every visible edge,
+  // proves the blockage and names it.
   const double tested = clearance * (1 - kTangentSlack);
   std::vector<std::array<double, 4>> boxes;
   for (const Zone& z : zones) boxes.push_back(grown_box(z, clearance));
@@ -429,7 +431,7 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
   add_meeting(start, goal);
   for (;;) {
     std::sort(among.begin(), among.end());
-    RouteSearch found = search_among(start, goal, zones, among, clearance, count, turns);
+    RouteSearch found = search_among(start, goal, zones, boxes, among, clearance, count, turns, true);
     bool added = false;
     for (const Route& r : found.routes) {
       P from = start;
@@ -440,7 +442,7 @@ RouteSearch search_routes(const Complex<double>& start, const Complex<double>& g
       const double bound = static_cast<int>(found.routes.size()) >= count ? found.routes[count - 1].length : INFINITY;
       added = add_if([&](std::size_t z) { return least_focal_sum(zones[z], start, goal, clearance) <= bound; });
     }
-    if (!added) return found;
+    if (!added) return found.routes.empty() ? search_among(start, goal, zones, boxes, among, clearance, count, turns, false) : found;
   }
 }
 
